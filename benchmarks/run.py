@@ -3,7 +3,9 @@
 Prints:
 * microseconds per RK4 step of the vehicle kernel (warm, 100 000 steps);
 * first-run compile time of the kernels (empty numba cache) and warm start-up of `cw`;
-* warm wall time of `cw sweep configs/ground.yaml` (the Figure 4.30 study) on all cores.
+* warm wall time of `cw sweep configs/ground.yaml` (the Figure 4.30 study) on all cores;
+* the bridge: modal Newmark per step, 100 s of buffeting, the full FE system per step and
+  OpenSeesPy's transient analysis of the exported model per step (where it installs).
 """
 
 from __future__ import annotations
@@ -118,6 +120,65 @@ def full_fe_newmark_ms_per_step(n_steps: int = 100) -> tuple[float, int]:
     return (time.perf_counter() - t0) / n_steps * 1e3, n
 
 
+OPENSEES_TRANSIENT = """
+# transient analysis appended by benchmarks/run.py: Rayleigh damping 1 % at the first two
+# modes, a harmonic vertical load at the deck node nearest midspan, Newmark average acceleration
+import time as _time
+ops.constraints('Transformation')
+ops.numberer('RCM')
+lam = ops.eigen(2)
+w1, w2 = math.sqrt(lam[0]), math.sqrt(lam[1])
+a0 = 2 * 0.01 * w1 * w2 / (w1 + w2)
+a1 = 2 * 0.01 / (w1 + w2)
+ops.rayleigh(a0, 0.0, a1, 0.0)
+ops.timeSeries('Trig', 1, 0.0, 1.0e6, 4.0)
+ops.pattern('Plain', 1, 1)
+ops.load(MID_NODE, 0.0, 0.0, 1.0e5, 0.0, 0.0, 0.0)
+ops.system('UmfPack')
+ops.test('NormDispIncr', 1.0e-8, 10)
+ops.algorithm('Linear')
+ops.integrator('Newmark', 0.5, 0.25)
+ops.analysis('Transient')
+t0 = _time.perf_counter()
+ok = ops.analyze(N_STEPS, 0.001)
+print('OPENSEES_SECONDS', _time.perf_counter() - t0, ok, flush=True)
+"""
+
+
+def opensees_transient_ms_per_step(n_steps: int = 1000) -> float | None:
+    """OpenSeesPy's transient analysis (Newmark, linear algorithm, UmfPack) of the exported
+    default bridge, per step; ``None`` where openseespy does not import."""
+    try:
+        import openseespy.opensees  # noqa: F401
+    except Exception:  # noqa: BLE001 - any import failure means "not available here"
+        return None
+    import numpy as np
+
+    from crosswind_cli.bridge.generator import cable_stayed_layout
+    from crosswind_cli.bridge.modes import fe_model
+    from crosswind_cli.bridge.opensees import export_opensees
+    from crosswind_cli.config.bridge import BridgeConfig
+
+    model = fe_model(cable_stayed_layout(BridgeConfig().model))
+    x, y, z = model.nodes.T
+    spine = np.flatnonzero(np.abs(y) < 1e-9)
+    off = np.abs(x[spine] - 0.5 * (x.min() + x.max()))
+    near = spine[off <= off.min() + 1e-6]
+    mid = int(near[np.argmax(z[near])])  # the deck spine node at midspan
+    with tempfile.TemporaryDirectory() as tmp:
+        script = Path(tmp) / "model.py"
+        export_opensees(model, script, n_modes=2)
+        text = script.read_text().split("# eigen analysis")[0]
+        text += f"N_STEPS = {n_steps}\nMID_NODE = {mid + 1}\n" + OPENSEES_TRANSIENT
+        script.write_text(text)
+        proc = subprocess.run([sys.executable, str(script)], capture_output=True, text=True, check=False)
+    found = [line.split() for line in proc.stdout.splitlines() if line.startswith("OPENSEES_SECONDS")]
+    if proc.returncode != 0 or not found or found[0][2] != "0":
+        print(f"(OpenSeesPy transient failed: {proc.stderr.strip().splitlines()[-1:]})")
+        return None
+    return float(found[0][1]) / n_steps * 1e3
+
+
 def timed(cmd: list[str], env: dict | None = None) -> float:
     t0 = time.perf_counter()
     subprocess.run(cmd, check=True, cwd=ROOT, env=env, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
@@ -147,6 +208,12 @@ def main() -> None:
     ms, n_dof = full_fe_newmark_ms_per_step()
     print(f"full FE system ({n_dof} DOFs, dense Newmark kernel, factorisation included): {ms:.1f} ms per step "
           f"(100 s at dt = 1 ms would take about {ms * 100:.0f} s)")
+    ops_ms = opensees_transient_ms_per_step()
+    if ops_ms is None:
+        print("OpenSeesPy transient analysis of the exported model: openseespy not available here")
+    else:
+        print(f"OpenSeesPy transient analysis of the exported model (Newmark, UmfPack): {ops_ms:.2f} ms per step "
+              f"(100 s at dt = 1 ms would take about {ops_ms * 100:.0f} s)")
     print(f"wind field, 2.4 km at 5 m (481 points) x 150 s at 0.05 s, u and w: {wind_field_seconds():.1f} s")
     with tempfile.TemporaryDirectory() as out:
         cmd = CW + ["sweep", "configs/comfort_ground.yaml", "-o", str(Path(out) / "c.h5"), "--no-progress"]
