@@ -27,7 +27,7 @@ import numpy as np
 from ..config.models import CaseConfig
 from ..sweep.seeds import STREAM_WIND, stream_rng
 from ..wind.turbulence import cached_field
-from .modal import modal_damping, modal_newmark
+from .modal import ModalSystem, modal_damping, modal_newmark
 from .modes import BridgeModes, bridge_modes
 
 
@@ -82,14 +82,21 @@ def modes_for(case: CaseConfig, base_dir=None) -> BridgeModes:
     return _MODES_CACHE[key]
 
 
-def simulate_bridge(case: CaseConfig, seed: int | None = None, base_dir=None) -> BridgeRun:
-    """The bridge of ``case`` under its wind (mean + turbulence), no vehicle.
+@dataclass
+class DeckWindLoads:
+    """Static plus buffeting loads on the deck's spine nodes (6.14, 6.15, 6.22), per node
+    (lumped over the tributary lengths), in global axes."""
 
-    ``base_dir``: folder relative bridge-file paths are taken from (the config's folder).
-    """
-    seed = case.seed if seed is None else int(seed)
+    t: np.ndarray  # (n_t,) times of the wind samples [s]
+    nodal: np.ndarray  # (n_deck, 3, n_t): Y force [N], Z force [N], moment about X [N m]
+    static: np.ndarray  # (n_deck, 3): the mean wind's part
+    coefficients: dict
+
+
+def deck_wind_loads(case: CaseConfig, modes: BridgeModes, field, x_offset: float, duration: float) -> DeckWindLoads:
+    """The deck's wind loads from a turbulent ``field`` (None: mean wind only) whose road
+    position x_offset is the deck's first node."""
     br = case.bridge
-    modes = modes_for(case, base_dir)
     x = modes.deck_x
     trib = tributary_lengths(x)
     B = modes.deck_width
@@ -99,72 +106,105 @@ def simulate_bridge(case: CaseConfig, seed: int | None = None, base_dir=None) ->
     coef = deck_coefficients(br.deck_coefficients.table, br.deck_coefficients.angle_of_attack)
     chi = br.admittance
     q = 0.5 * rho * U * U
-
-    duration = case.run_duration()
-    turb = case.wind.turbulence
-    if turb is not None and U > 0:
-        length = float(x[-1] - x[0])
-
-        def rngs():
-            return stream_rng(seed, STREAM_WIND), stream_rng(seed, STREAM_WIND + 100)
-
-        fld = cached_field(turb, U, length, duration + 1.0, seed, rngs)
-        tw = fld.t
+    if field is not None and U > 0:
+        tw = field.t
         # linear interpolation from the field's uniform grid to the deck nodes, all times at once
-        pos = np.clip((x - x[0] - fld.x[0]) / (fld.x[1] - fld.x[0]), 0.0, len(fld.x) - 1.0)
-        i0 = np.minimum(pos.astype(int), len(fld.x) - 2)
+        pos = np.clip((x - x[0] + x_offset - field.x[0]) / (field.x[1] - field.x[0]), 0.0, len(field.x) - 1.0)
+        i0 = np.minimum(pos.astype(int), len(field.x) - 2)
         frac = (pos - i0)[:, None]
-        u = (1.0 - frac) * fld.u[i0] + frac * fld.u[i0 + 1]
-        w = (1.0 - frac) * fld.w[i0] + frac * fld.w[i0 + 1]
+        ur = ((1.0 - frac) * field.u[i0] + frac * field.u[i0 + 1]) / U
+        wr = ((1.0 - frac) * field.w[i0] + frac * field.w[i0 + 1]) / U
     else:
         tw = np.array([0.0, duration + 1.0])
-        u = np.zeros((len(x), 2))
-        w = np.zeros((len(x), 2))
-    if U > 0:
-        ur, wr = u / U, w / U
-    else:
-        ur, wr = u * 0.0, w * 0.0
+        ur = np.zeros((len(x), 2))
+        wr = np.zeros((len(x), 2))
     drag = q * B * (coef["CD"] + chi * (2 * coef["CD"] * ur + coef["dCD"] * wr))
     lift = q * B * (coef["CL"] + chi * (2 * coef["CL"] * ur + (coef["dCL"] + coef["CD"]) * wr))
     moment = q * B * B * (coef["CM"] + chi * (2 * coef["CM"] * ur + coef["dCM"] * wr))
-    fy = side * drag
-    fz = lift
-    mx = -side * moment
-    phi = np.moveaxis(modes.deck_shapes(), 0, 2)  # (n_deck, 6, n_modes)
-    f_wind = ((fy * trib[:, None]).T @ phi[:, 1, :] + (fz * trib[:, None]).T @ phi[:, 2, :]
-              + (mx * trib[:, None]).T @ phi[:, 3, :])  # (n_tw, n_modes)
-    f_static = (side * q * B * coef["CD"] * trib) @ phi[:, 1, :] + (q * B * coef["CL"] * trib) @ phi[:, 2, :] \
-        + (-side * q * B * B * coef["CM"] * trib) @ phi[:, 3, :]
+    nodal = np.stack([side * drag, lift, -side * moment], axis=1) * trib[:, None, None]
+    static = np.stack([side * q * B * coef["CD"] * trib, q * B * coef["CL"] * trib,
+                       -side * q * B * B * coef["CM"] * trib], axis=1)
+    return DeckWindLoads(t=np.asarray(tw, dtype=float), nodal=nodal, static=static, coefficients=coef)
 
+
+def modal_loads(nodal: np.ndarray, phi: np.ndarray) -> np.ndarray:
+    """Generalised forces of nodal loads (n_deck, 3[, n_t]) on deck shapes phi (n_deck, 6, N):
+    (N,) or (n_t, N)."""
+    comps = phi[:, 1:4, :]  # uy, uz, rx
+    if nodal.ndim == 2:
+        return np.einsum("nc,ncr->r", nodal, comps)
+    return np.einsum("nct,ncr->tr", nodal, comps)
+
+
+def modal_system(case: CaseConfig, modes: BridgeModes) -> ModalSystem:
+    """Frequencies, Rayleigh damping and (when on) the thin plate's or the user's
+    self-excited matrices of the case's bridge."""
+    br = case.bridge
     omega = 2 * math.pi * modes.frequencies_hz
     d = br.damping
     xi = modal_damping(omega, d.mode_i, d.mode_j, d.ratio_i, d.ratio_j)
-    dt = br.time_step
-    n_steps = int(round(duration / dt)) + 1
-    t = np.arange(n_steps) * dt
-    f = np.empty((n_steps, len(omega)))
-    for r in range(len(omega)):
-        f[:, r] = np.interp(t, tw, f_wind[:, r])
+    n = len(omega)
+    U = case.wind.mean_speed
+    Me, Ce, Ke = np.eye(n), np.diag(2.0 * xi * omega), np.diag(omega**2)
+    E, lam = np.zeros((0, n, n)), np.zeros(0)
     if br.self_excited and U > 0:
-        from .self_excited import (
-            aeroelastic_newmark,
-            derivatives_fit,
-            modal_aero_matrices,
-            thin_plate_fit,
-        )
+        from .self_excited import derivatives_fit, modal_aero_matrices, thin_plate_fit
 
         if br.flutter_derivatives is not None:
             fit = derivatives_fit(br.flutter_derivatives, br.self_excited_lags)
         else:
             fit = thin_plate_fit(br.self_excited_lags)
-        Kg, Cg, Mg, Eg, lam = modal_aero_matrices(np.moveaxis(phi, 2, 0), trib, fit, U, B, rho, side)
-        q0 = np.linalg.solve(np.diag(omega**2) - Kg, f_static)
-        qq, _, _ = aeroelastic_newmark(omega, xi, Kg, Cg, Mg, Eg, lam, np.ascontiguousarray(f), dt, q0,
-                                       np.zeros_like(q0), 0.25, 0.5)
+        side = 1.0 if case.wind.from_side == "right" else -1.0
+        shapes = modes.deck_shapes()
+        Kg, Cg, Mg, E, lam = modal_aero_matrices(shapes, tributary_lengths(modes.deck_x), fit, U, modes.deck_width,
+                                                 case.wind.air_density, side)
+        Me, Ce, Ke = Me - Mg, Ce - Cg, Ke - Kg
+    return ModalSystem(omega, xi, Me, Ce, Ke, np.ascontiguousarray(E), np.asarray(lam, dtype=float))
+
+
+def simulate_bridge(case: CaseConfig, seed: int | None = None, base_dir=None) -> BridgeRun:
+    """The bridge of ``case`` under its wind (mean + turbulence), no vehicle.
+
+    ``base_dir``: folder relative bridge-file paths are taken from (the config's folder).
+    """
+    seed = case.seed if seed is None else int(seed)
+    br = case.bridge
+    modes = modes_for(case, base_dir)
+    x = modes.deck_x
+    U = case.wind.mean_speed
+    duration = case.run_duration()
+    fld = None
+    if case.wind.turbulence is not None and U > 0:
+        def rngs():
+            return stream_rng(seed, STREAM_WIND), stream_rng(seed, STREAM_WIND + 100)
+
+        fld = cached_field(case.wind.turbulence, U, float(x[-1] - x[0]), duration + 1.0, seed, rngs)
+    loads = deck_wind_loads(case, modes, fld, 0.0, duration)
+    phi = np.moveaxis(modes.deck_shapes(), 0, 2)  # (n_deck, 6, n_modes)
+    f_wind = modal_loads(loads.nodal, phi)  # (n_tw, n_modes)
+    f_static = modal_loads(loads.static, phi)
+    system = modal_system(case, modes)
+    dt = br.time_step
+    n_steps = int(round(duration / dt)) + 1
+    t = np.arange(n_steps) * dt
+    f = np.empty((n_steps, len(system.omega)))
+    for r in range(len(system.omega)):
+        f[:, r] = np.interp(t, loads.t, f_wind[:, r])
+    f = np.ascontiguousarray(f)
+    q0 = np.linalg.solve(system.Ke, f_static)
+    if system.E.shape[0]:
+        from .newmark import newmark_kernel
+
+        lu, piv = system.effective_stiffness_lu(dt)
+        al, be = system.lag_coefficients(dt)
+        v0 = np.zeros_like(q0)
+        a0 = np.linalg.solve(system.Me, f[0] - system.Ce @ v0 - system.Ke @ q0)  # lag states start at zero
+        qq, _, _ = newmark_kernel(np.ascontiguousarray(system.Me), np.ascontiguousarray(system.Ce), lu, piv, f,
+                                  float(dt), q0, v0, a0, 0.25, 0.5, system.E, al, be)
     else:
-        q0 = f_static / omega**2
-        qq, _, _ = modal_newmark(omega, xi, np.ascontiguousarray(f), dt, q0, np.zeros_like(q0), 0.25, 0.5)
+        qq, _, _ = modal_newmark(system.omega, system.xi, f, dt, q0, np.zeros_like(q0), 0.25, 0.5)
     mid = int(np.argmin(np.abs(x - 0.5 * (x[0] + x[-1]))))
     resp = phi[mid] @ qq.T  # (6, n_steps)
     return BridgeRun(t=t, midspan_lateral=resp[1], midspan_vertical=resp[2], midspan_torsion=resp[3],
-                     modes=modes, modal_frequencies=modes.frequencies_hz, modal_damping=xi, coefficients=coef)
+                     modes=modes, modal_frequencies=modes.frequencies_hz, modal_damping=system.xi,
+                     coefficients=loads.coefficients)

@@ -10,7 +10,10 @@ exactly, so each step costs O(N).
 
 from __future__ import annotations
 
+from dataclasses import dataclass
+
 import numpy as np
+import scipy.linalg
 from numba import njit
 
 from .damping import rayleigh_coefficients
@@ -69,3 +72,31 @@ def modal_newmark(omega, xi, f, dt, q0, v0, beta, gamma):
             a[s, r] = an
             v[s, r] = vp + dt * ((1.0 - gamma) * ap + gamma * an)
     return q, v, a
+
+
+@dataclass
+class ModalSystem:
+    """The deck's modal equations with the self-excited loads moved to the left (6.24):
+    Me q'' + Ce q' + Ke q - sum_l E_l zeta_l = f, lag rates lam (none when switched off)."""
+
+    omega: np.ndarray
+    xi: np.ndarray
+    Me: np.ndarray
+    Ce: np.ndarray
+    Ke: np.ndarray
+    E: np.ndarray  # (n_lags, N, N)
+    lam: np.ndarray  # (n_lags,)
+
+    def lag_coefficients(self, dt: float) -> tuple[np.ndarray, np.ndarray]:
+        """(al, be) of the trapezoidal lag-state update zeta = al zeta + be (q - q_prev)."""
+        half = 0.5 * self.lam * dt
+        return (1.0 - half) / (1.0 + half), 1.0 / (1.0 + half)
+
+    def effective_stiffness_lu(self, dt: float, beta: float = 0.25, gamma: float = 0.5):
+        """LU factors (lu, piv) of K_eff = Ke + Me / (beta dt^2) + gamma Ce / (beta dt) - sum_l be_l E_l."""
+        _, be = self.lag_coefficients(dt)
+        c1 = 1.0 / (beta * dt * dt)
+        c4 = gamma / (beta * dt)
+        keff = self.Ke + c1 * self.Me + c4 * self.Ce - np.einsum("l,lij->ij", be, self.E)
+        lu, piv = scipy.linalg.lu_factor(keff)
+        return lu, piv.astype(np.int64)

@@ -53,6 +53,48 @@ def newmark_constants(dt, beta, gamma):
 
 
 @njit(cache=True, nogil=True)
+def newmark_history_load(M, C, E, al, be, up, vp, ap, zeta, dt, beta, gamma, mterm, cterm, out):
+    """The effective load of a Newmark step from the previous step's state, without P:
+
+        out = M (c1 u + c2 v + c3 a) + C (c4 u + c5 v + c6 a) + sum_l E_l (al_l zeta_l - be_l u)
+
+    with the constants of :func:`newmark_constants` and the lag states of
+    :func:`newmark_kernel` (``E`` with zero lags for none). ``mterm``, ``cterm``: scratch (n,).
+    """
+    n = up.shape[0]
+    c1, c2, c3, c4, c5, c6 = newmark_constants(dt, beta, gamma)
+    for i in range(n):
+        mterm[i] = c1 * up[i] + c2 * vp[i] + c3 * ap[i]
+        cterm[i] = c4 * up[i] + c5 * vp[i] + c6 * ap[i]
+    n_lags = E.shape[0]
+    for i in range(n):
+        acc = 0.0
+        for k in range(n):
+            acc += M[i, k] * mterm[k] + C[i, k] * cterm[k]
+        for lg in range(n_lags):
+            for k in range(n):
+                acc += E[lg, i, k] * (al[lg] * zeta[lg, k] - be[lg] * up[k])
+        out[i] = acc
+
+
+@njit(cache=True, nogil=True)
+def newmark_velocity_acceleration(x, up, vp, ap, dt, beta, gamma, v, a):
+    """Velocity and acceleration (into ``v``, ``a``) that go with the new displacement ``x``."""
+    c1, c2, c3, _, _, _ = newmark_constants(dt, beta, gamma)
+    for i in range(x.shape[0]):
+        a[i] = c1 * (x[i] - up[i]) - c2 * vp[i] - c3 * ap[i]
+        v[i] = vp[i] + dt * ((1.0 - gamma) * ap[i] + gamma * a[i])
+
+
+@njit(cache=True, nogil=True)
+def newmark_lag_update(zeta, al, be, up, u):
+    """Advance the lag states by the trapezoidal rule: zeta_l = al_l zeta_l + be_l (u - up)."""
+    for lg in range(zeta.shape[0]):
+        for i in range(u.shape[0]):
+            zeta[lg, i] = al[lg] * zeta[lg, i] + be[lg] * (u[i] - up[i])
+
+
+@njit(cache=True, nogil=True)
 def newmark_kernel(M, C, lu, piv, P, dt, u0, v0, a0, beta, gamma, E, al, be):
     """The Newmark loop on dense arrays; returns displacement, velocity, acceleration (n_steps, n).
 
@@ -69,33 +111,17 @@ def newmark_kernel(M, C, lu, piv, P, dt, u0, v0, a0, beta, gamma, E, al, be):
         U[0, i] = u0[i]
         V[0, i] = v0[i]
         A[0, i] = a0[i]
-    c1, c2, c3, c4, c5, c6 = newmark_constants(dt, beta, gamma)
-    n_lags = E.shape[0]
-    zeta = np.zeros((n_lags, n))
+    zeta = np.zeros((E.shape[0], n))
     rhs = np.empty(n)
     mterm = np.empty(n)
     cterm = np.empty(n)
-    x = np.empty(n)
     for s in range(1, n_steps):
+        newmark_history_load(M, C, E, al, be, U[s - 1], V[s - 1], A[s - 1], zeta, dt, beta, gamma, mterm, cterm, rhs)
         for i in range(n):
-            mterm[i] = c1 * U[s - 1, i] + c2 * V[s - 1, i] + c3 * A[s - 1, i]
-            cterm[i] = c4 * U[s - 1, i] + c5 * V[s - 1, i] + c6 * A[s - 1, i]
-        for i in range(n):
-            acc = P[s, i]
-            for k in range(n):
-                acc += M[i, k] * mterm[k] + C[i, k] * cterm[k]
-            for lg in range(n_lags):
-                for k in range(n):
-                    acc += E[lg, i, k] * (al[lg] * zeta[lg, k] - be[lg] * U[s - 1, k])
-            rhs[i] = acc
-        _lu_solve(lu, piv, rhs, x)
-        for i in range(n):
-            U[s, i] = x[i]
-            A[s, i] = c1 * (x[i] - U[s - 1, i]) - c2 * V[s - 1, i] - c3 * A[s - 1, i]
-            V[s, i] = V[s - 1, i] + dt * ((1.0 - gamma) * A[s - 1, i] + gamma * A[s, i])
-        for lg in range(n_lags):
-            for i in range(n):
-                zeta[lg, i] = al[lg] * zeta[lg, i] + be[lg] * (U[s, i] - U[s - 1, i])
+            rhs[i] += P[s, i]
+        _lu_solve(lu, piv, rhs, U[s])
+        newmark_velocity_acceleration(U[s], U[s - 1], V[s - 1], A[s - 1], dt, beta, gamma, V[s], A[s])
+        newmark_lag_update(zeta, al, be, U[s - 1], U[s])
     return U, V, A
 
 

@@ -22,10 +22,10 @@ into the effective stiffness, so the coupling is implicit and unconditionally st
 from __future__ import annotations
 
 import numpy as np
-import scipy.linalg
 
 from .flutter import fit_rational, thin_plate_derivatives
-from .newmark import newmark_constants, newmark_kernel
+from .modal import ModalSystem
+from .newmark import newmark_kernel
 
 
 def thin_plate_fit(n_lags: int = 3):
@@ -86,18 +86,14 @@ def aeroelastic_newmark(omega, xi, K_g, C_g, M_g, E_g, lam, f, dt, q0, v0, beta,
 
     Returns q, v, a : ndarray (n_steps, N).
     """
-    c1, _, _, c4, _, _ = newmark_constants(dt, beta, gamma)
-    Me = np.eye(len(omega)) - M_g
-    Ce = np.diag(2.0 * xi * omega) - C_g
-    Ke = np.diag(omega**2) - K_g
-    half = 0.5 * np.asarray(lam, dtype=float) * dt
-    al = (1.0 - half) / (1.0 + half)
-    be = 1.0 / (1.0 + half)
-    keff = Ke + c1 * Me + c4 * Ce - np.einsum("l,lij->ij", be, E_g)
-    lu, piv = scipy.linalg.lu_factor(keff)
+    system = ModalSystem(np.asarray(omega, dtype=float), np.asarray(xi, dtype=float),
+                         np.eye(len(omega)) - M_g, np.diag(2.0 * xi * omega) - C_g, np.diag(omega**2) - K_g,
+                         np.ascontiguousarray(E_g, dtype=float), np.asarray(lam, dtype=float))
+    lu, piv = system.effective_stiffness_lu(dt, beta, gamma)
+    al, be = system.lag_coefficients(dt)
     q0 = np.asarray(q0, dtype=float)
     v0 = np.asarray(v0, dtype=float)
-    a0 = np.linalg.solve(Me, f[0] - Ce @ v0 - Ke @ q0)  # lag states start at zero
-    return newmark_kernel(np.ascontiguousarray(Me), np.ascontiguousarray(Ce), lu, piv.astype(np.int64),
+    a0 = np.linalg.solve(system.Me, f[0] - system.Ce @ v0 - system.Ke @ q0)  # lag states start at zero
+    return newmark_kernel(np.ascontiguousarray(system.Me), np.ascontiguousarray(system.Ce), lu, piv,
                           np.ascontiguousarray(f, dtype=float), float(dt), q0, v0, a0, float(beta), float(gamma),
-                          np.ascontiguousarray(E_g, dtype=float), al, be)
+                          system.E, al, be)

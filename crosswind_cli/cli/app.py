@@ -153,11 +153,22 @@ def run(
                    f"vertical {rms['midspan_vertical']:.4g} m, torsion {rms['midspan_torsion']:.4g} rad")
         return
     with _naming(config):
-        result = simulate(case)
+        result = simulate(case, base_dir=config.parent)
     text = resolved_yaml(case)
     write_run(output, result, text, config_sha256(text))
     m = result.metrics
     typer.echo(f"wrote {output}")
+    if result.bridge is not None:
+        import numpy as np
+
+        b = result.bridge
+        on = result.history["t"][result.history["vehicle_on_deck"]]
+        if on.size:
+            typer.echo(f"on the deck {on[0]:.3f}-{on[-1]:.3f} s; vehicle-bridge iterations per step: "
+                       f"mean {result.iterations.mean():.2f}, max {int(result.iterations.max())}")
+        typer.echo(f"midspan: max|lateral| {np.max(np.abs(b.midspan_lateral)):.4g} m, "
+                   f"max|vertical| {np.max(np.abs(b.midspan_vertical)):.4g} m, "
+                   f"max|torsion| {np.max(np.abs(b.midspan_torsion)):.4g} rad")
     typer.echo(
         f"window {result.window[0]:g}-{result.window[1]:g} s: max|LTR_v| {m.max_abs_ltr_v:.3f}, "
         f"max|LTR_f| {m.max_abs_ltr_f:.3f}, max|LTR_r| {m.max_abs_ltr_r:.3f}, "

@@ -154,8 +154,48 @@ class BridgeDamping(StrictModel):
         return self
 
 
+class CrossingConfig(StrictModel):
+    """How a vehicle crosses the bridge in the coupled road vehicle-bridge-wind run (thesis 6.2,
+    6.7, 6.8)."""
+
+    approach_length: float = Field(
+        277.8, ge=0, le=1e5, description="Road from the vehicle's start to the deck's first node (thesis 6.8) [m]."
+    )
+    lane_offset: float = Field(
+        11.0, ge=0, le=40, description="Lateral distance of the lane's centre from the deck axis; the default "
+        "puts Lane 1 of the 34 m deck (docs/assumptions.md) [m]."
+    )
+    lane_side: Literal["upwind", "downwind"] = Field(
+        "upwind", description="Side of the deck axis the lane lies on, relative to the wind (thesis 6.8: upwind) [-]."
+    )
+    surface_height: float = Field(
+        1.75, ge=0, le=20, description="Road surface above the deck's beam axis, lever of the tyres' lateral "
+        "forces (6.34) [m]."
+    )
+    vehicle_coefficients: Literal["deck", "ground"] = Field(
+        "deck", description="Coefficient set of the vehicle on the deck: 'deck' = aerodynamics.vehicle_on_deck "
+        "(Table 6.4), 'ground' = aerodynamics.vehicle (6.8.1.1) [-]."
+    )
+    deck_influence: bool = Field(
+        True, description="Multiply the deck's wind loads near the vehicle by the influence factors R of "
+        "Tables 6.1-6.3 (6.16-6.23); false for the pure deck (6.8.1.2) [-]."
+    )
+    tolerance: float = Field(
+        1e-6, gt=0, le=0.1, description="Convergence of the vehicle-bridge iteration within a step: largest change "
+        "of the deck's modal displacements relative to their largest value [-]."
+    )
+    max_iterations: int = Field(
+        20, ge=1, le=1000, description="Iterations allowed per step; a step that does not converge stops the run "
+        "with an error [-]."
+    )
+
+
 class BridgeConfig(StrictModel):
     """The bridge a vehicle crosses."""
+
+    crossing: CrossingConfig = Field(
+        default_factory=CrossingConfig, description="The vehicle's crossing (units per key)."
+    )
 
     model: Annotated[CableStayedBridge | FEFileBridge | ModesFileBridge, Field(discriminator="kind")] = Field(
         default_factory=CableStayedBridge,

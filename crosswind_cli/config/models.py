@@ -406,15 +406,20 @@ def _load_coefficients(value: Any, info: ValidationInfo) -> Any:
 
 
 class AerodynamicsConfig(StrictModel):
-    """Aerodynamic coefficient set of the vehicle (thesis 4.3.3)."""
+    """Aerodynamic coefficient sets of the vehicle (thesis 4.3.3, 6.5)."""
 
     vehicle: CoefficientSet = Field(
         "ground",  # type: ignore[arg-type]
         description="Coefficient set of the vehicle: preset name ('ground' = Table 4.1, 'deck' = Table 6.4), "
         "the path of a YAML or CSV file (docs/presets.md), or the set inline [-].",
     )
+    vehicle_on_deck: CoefficientSet = Field(
+        "deck",  # type: ignore[arg-type]
+        description="Coefficient set of the vehicle moving on a bridge deck (thesis 6.5, Table 6.4), used when "
+        "bridge.crossing.vehicle_coefficients is 'deck'; same forms as `vehicle` [-].",
+    )
 
-    @field_validator("vehicle", mode="before")
+    @field_validator("vehicle", "vehicle_on_deck", mode="before")
     @classmethod
     def _resolve(cls, value: Any, info: ValidationInfo) -> Any:
         return _load_coefficients(value, info)

@@ -38,7 +38,8 @@ def swept_units(path: str) -> str:
 
 
 def write_run(path: Path | str, result: RunResult, config_yaml: str, sha: str) -> None:
-    """A run file: provenance, ``/history`` and ``/assessment``."""
+    """A run file: provenance, ``/history`` and ``/assessment``; a crossing adds ``/bridge``
+    and ``/modes``."""
     with atomic_h5(path) as f:
         write_provenance(f, "run", config_yaml, sha)
         f.attrs["seed"] = result.seed
@@ -61,6 +62,11 @@ def write_run(path: Path | str, result: RunResult, config_yaml: str, sha: str) -
             write_dataset(cg, "spectrum_ay", c.spectrum_ay, "m/s^2", "amplitude spectrum, seat lateral acceleration")
             write_dataset(cg, "spectrum_az", c.spectrum_az, "m/s^2", "amplitude spectrum, seat vertical acceleration")
             write_dataset(cg, "spectrum_steer", c.spectrum_steer, "rad", "amplitude spectrum, steer angle")
+        if result.bridge is not None:
+            write_bridge_group(f, result.bridge)
+            it = result.iterations
+            f["bridge"].attrs["iterations_max"] = int(it.max()) if it is not None and it.size else 0
+            f["bridge"].attrs["iterations_mean"] = float(it.mean()) if it is not None and it.size else 0.0
         a = f.create_group("assessment")
         a.attrs["window_start"] = result.window[0]
         a.attrs["window_end"] = result.window[1]
@@ -171,29 +177,35 @@ def write_modes(path: Path | str, modes, config_yaml: str, sha: str) -> None:
 def write_bridge_run(path: Path | str, run, config_yaml: str, sha: str, seed: int) -> None:
     """A bridge-alone run: ``/bridge`` with t and the midspan responses, their r.m.s. values
     (attributes), amplitude spectra, and the modes used."""
-    from ..comfort import amplitude_spectrum
-
     with atomic_h5(path) as f:
         write_provenance(f, "bridge_run", config_yaml, sha)
         f.attrs["seed"] = seed
-        g = f.create_group("bridge")
-        write_dataset(g, "t", run.t, "s", "time")
-        units = {"midspan_lateral": "m", "midspan_vertical": "m", "midspan_torsion": "rad"}
-        fs = 1.0 / (run.t[1] - run.t[0])
-        for name, unit in units.items():
-            data = getattr(run, name)
-            write_dataset(g, name, data, unit, f"{name.replace('_', ' ')} of the deck")
-            g.attrs[f"rms_{name}"] = float(np.std(data))
-            freq, amp = amplitude_spectrum(data, fs)
-            keep = freq <= 5.0
-            if name == "midspan_lateral":
-                write_dataset(g, "spectrum_f", freq[keep], "Hz", "frequencies of the amplitude spectra")
-            write_dataset(g, f"spectrum_{name}", amp[keep], unit, f"amplitude spectrum of the {name.replace('_', ' ')}")
-        g.attrs["columns"] = ["t", *units]
-        mg = f.create_group("modes")
-        n = len(run.modal_frequencies)
-        write_dataset(mg, "index", np.arange(1, n + 1), "1", "mode number")
-        write_dataset(mg, "frequency_hz", run.modal_frequencies, "Hz", "natural frequency")
-        write_dataset(mg, "type", np.array(run.modes.types, dtype=object), "1", "dominant deck motion")
-        write_dataset(mg, "damping_ratio", run.modal_damping, "1", "Rayleigh damping ratio")
-        mg.attrs["columns"] = ["index", "frequency_hz", "type", "damping_ratio"]
+        write_bridge_group(f, run)
+
+
+def write_bridge_group(f, run) -> None:
+    """Groups ``/bridge`` (t, midspan histories, r.m.s., spectra) and ``/modes`` of a bridge run
+    or of a crossing's bridge."""
+    from ..comfort import amplitude_spectrum
+
+    g = f.create_group("bridge")
+    write_dataset(g, "t", run.t, "s", "time")
+    units = {"midspan_lateral": "m", "midspan_vertical": "m", "midspan_torsion": "rad"}
+    fs = 1.0 / (run.t[1] - run.t[0])
+    for name, unit in units.items():
+        data = getattr(run, name)
+        write_dataset(g, name, data, unit, f"{name.replace('_', ' ')} of the deck")
+        g.attrs[f"rms_{name}"] = float(np.std(data))
+        freq, amp = amplitude_spectrum(data, fs)
+        keep = freq <= 5.0
+        if name == "midspan_lateral":
+            write_dataset(g, "spectrum_f", freq[keep], "Hz", "frequencies of the amplitude spectra")
+        write_dataset(g, f"spectrum_{name}", amp[keep], unit, f"amplitude spectrum of the {name.replace('_', ' ')}")
+    g.attrs["columns"] = ["t", *units]
+    mg = f.create_group("modes")
+    n = len(run.modal_frequencies)
+    write_dataset(mg, "index", np.arange(1, n + 1), "1", "mode number")
+    write_dataset(mg, "frequency_hz", run.modal_frequencies, "Hz", "natural frequency")
+    write_dataset(mg, "type", np.array(run.modes.types, dtype=object), "1", "dominant deck motion")
+    write_dataset(mg, "damping_ratio", run.modal_damping, "1", "Rayleigh damping ratio")
+    mg.attrs["columns"] = ["index", "frequency_hz", "type", "damping_ratio"]

@@ -22,7 +22,7 @@ from .points import Point
 
 def evaluate_point(point: Point) -> dict[str, Any]:
     """Simulate one point and return its safety metrics (runs in a worker)."""
-    result = simulate(point.case, seed=point.seed)
+    result = simulate(point.case, seed=point.seed, base_dir=point.base_dir)
     return result.point_metrics()
 
 

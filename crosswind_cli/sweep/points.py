@@ -79,6 +79,7 @@ class Point:
     values: tuple[tuple[str, Any], ...]
     case: CaseConfig
     seed: int
+    base_dir: Path | None = None  # the config's folder, for relative bridge-file paths
 
     @property
     def id(self) -> str:
@@ -100,4 +101,4 @@ def make_point(
     pid = point_id(values)
     case = validate_case(data, f"{where} (sweep point {pid})", base_dir)
     seed = root_seed if seed_mode == "common" else point_seed(root_seed, pid)
-    return Point(values=values, case=case, seed=seed)
+    return Point(values=values, case=case, seed=seed, base_dir=base_dir)

@@ -13,7 +13,12 @@ Implements thesis 4.2 to 4.5:
   from the axle's inclination;
 * quasi-steady aerodynamic loads on the wind relative to the moving, rotating body
   (4.36 to 4.43);
-* the delayed driver (4.52), with the delay exact on the time grid.
+* the delayed driver (4.52), with the delay exact on the time grid;
+* on a bridge deck (thesis 6.2, 6.6.2): the surface under each tyre is the roughness plus
+  the deck's vertical displacement plus the lateral offset times its rotation, interpolated
+  with the beam's shape functions (6.29 to 6.31, :func:`deck_surface`); the contact point's
+  velocity enters the tyre's normal force and slip angle (6.8 to 6.10, 6.32 to 6.34); the
+  tyre forces on the deck are recorded for the bridge (6.28).
 
 Everything works on plain float64 arrays laid out as in :mod:`crosswind_cli.vehicle.layout`.
 The wheel equations use the exact absolute acceleration of the wheel centre in the rotating
@@ -29,6 +34,7 @@ import math
 import numpy as np
 from numba import njit
 
+from ..bridge.shape_functions import hermite_cubic, hermite_cubic_slope
 from ..road.surface import road_height
 from .layout import (
     C_L,
@@ -36,10 +42,22 @@ from .layout import (
     C_R,
     C_S,
     C_Y,
+    D_DECK_AERO,
+    D_LANE_Y,
+    D_LENGTH,
+    D_ON,
+    D_SURFACE_DZ,
+    D_X0,
+    N_DECK_GEOM,
     N_OUT,
     N_STATE,
+    N_WINDOW_COLS,
+    O_DECK_FY,
+    O_DECK_FZ,
+    O_DECK_Z,
     O_FY,
     O_FZ,
+    O_ON_DECK,
     O_PITCH,
     O_ROLL,
     O_SEAT_AY,
@@ -51,6 +69,7 @@ from .layout import (
     O_VZ_EARTH,
     O_WIND_Y,
     O_X,
+    O_XW,
     O_Y,
     O_YAW,
     O_YAW_WIND,
@@ -64,6 +83,9 @@ from .layout import (
     P_CUZ,
     P_CY,
     P_DCOEF,
+    P_DECK_COEF,
+    P_DECK_DCOEF,
+    P_DECK_YAW_MIN,
     P_DELAY_STEPS,
     P_DRIVER_ON,
     P_FIELD_ON,
@@ -98,10 +120,15 @@ from .layout import (
     P_WIND_SIDE,
     P_WIND_VERT,
     P_XW,
-    P_YAW_MAX,
     P_YAW_MIN,
-    P_YAW_SCALE,
     P_YW,
+    W_RX,
+    W_RY,
+    W_UZ,
+    W_VRX,
+    W_VRY,
+    W_VUY,
+    W_VUZ,
 )
 
 
@@ -193,32 +220,26 @@ def vertical_wind(t, x, p, wind_w, wind_geom):
     return w
 
 
+@njit(cache=True, inline="always", error_model="numpy")
+def grid_cell(f, n):
+    """Cell (i, i1) and weight w of the fractional grid index ``f`` on ``n`` samples, clamped
+    to the ends; for one sample i = i1 = 0 and w = 0."""
+    if f <= 0.0:
+        i = 0
+        w = 0.0
+    elif f >= n - 1:
+        i = n - 2 if n > 1 else 0
+        w = 1.0 if n > 1 else 0.0
+    else:
+        i = int(f)
+        w = f - i
+    return i, (i + 1 if n > 1 else i), w
+
+
 @njit(cache=True, error_model="numpy")
 def _field(t, x, field, geom):
-    nx = field.shape[0]
-    nt = field.shape[1]
-    fx = (x - geom[0]) / geom[1]
-    ft = (t - geom[2]) / geom[3]
-    if fx <= 0.0:
-        ix = 0
-        wx = 0.0
-    elif fx >= nx - 1:
-        ix = nx - 2 if nx > 1 else 0
-        wx = 1.0 if nx > 1 else 0.0
-    else:
-        ix = int(fx)
-        wx = fx - ix
-    if ft <= 0.0:
-        it = 0
-        wt = 0.0
-    elif ft >= nt - 1:
-        it = nt - 2 if nt > 1 else 0
-        wt = 1.0 if nt > 1 else 0.0
-    else:
-        it = int(ft)
-        wt = ft - it
-    ix1 = ix + 1 if nx > 1 else ix
-    it1 = it + 1 if nt > 1 else it
+    ix, ix1, wx = grid_cell((x - geom[0]) / geom[1], field.shape[0])
+    it, it1, wt = grid_cell((t - geom[2]) / geom[3], field.shape[1])
     return (
         (1.0 - wx) * ((1.0 - wt) * field[ix, it] + wt * field[ix, it1])
         + wx * ((1.0 - wt) * field[ix1, it] + wt * field[ix1, it1])
@@ -226,7 +247,62 @@ def _field(t, x, field, geom):
 
 
 @njit(cache=True, error_model="numpy")
-def vehicle_rhs(t, s, steer, p, road_z, road_geom, wind_u, wind_w, wind_geom, ds, rec):
+def deck_surface(wx, win, xd, yd, dz):
+    """Deck motion at a point of the road surface from the nodal values around it.
+
+    Parameters
+    ----------
+    wx : ndarray (n,)
+        Positions along the deck of the window's nodes [m], increasing.
+    win : ndarray (n, 8)
+        Their uy, uz [m], rx, ry [rad] and the rates of these (layout.W_*).
+    xd, yd : float
+        Point along the deck [m] and laterally from its axis [m] (Y of the deck's axes).
+    dz : float
+        Height of the road surface above the deck's axis [m].
+
+    Returns
+    -------
+    found : bool
+        False when the point lies outside the window (no deck contribution).
+    zb, dzb_dx, dzb_dy, dzb_dt : float
+        Vertical displacement of the surface (6.30) [m], its slopes [-] and its rate at the
+        fixed point [m/s].
+    vdy : float
+        Lateral velocity of the surface point (6.34b) [m/s].
+
+    Notes
+    -----
+    The vertical displacement of the axis is the beam's cubic Hermite interpolation of the
+    two end nodes' uz and slope -ry (6.31a); the rotation rx and the lateral displacement
+    are interpolated linearly (6.31b). A rotation rx about the axis moves a point at
+    (yd, dz) by (-dz rx, yd rx).
+    """
+    n = wx.shape[0]
+    if n < 2 or xd < wx[0] or xd > wx[n - 1]:
+        return False, 0.0, 0.0, 0.0, 0.0, 0.0
+    k = 0
+    while k < n - 2 and xd > wx[k + 1]:
+        k += 1
+    le = wx[k + 1] - wx[k]
+    xi = (xd - wx[k]) / le
+    h1, h2, h3, h4 = hermite_cubic(xi, le)
+    g1, g2, g3, g4 = hermite_cubic_slope(xi, le)
+    a = win[k]
+    b = win[k + 1]
+    uz = h1 * a[W_UZ] - h2 * a[W_RY] + h3 * b[W_UZ] - h4 * b[W_RY]
+    duz = g1 * a[W_UZ] - g2 * a[W_RY] + g3 * b[W_UZ] - g4 * b[W_RY]
+    vuz = h1 * a[W_VUZ] - h2 * a[W_VRY] + h3 * b[W_VUZ] - h4 * b[W_VRY]
+    rx = (1.0 - xi) * a[W_RX] + xi * b[W_RX]
+    drx = (b[W_RX] - a[W_RX]) / le
+    vrx = (1.0 - xi) * a[W_VRX] + xi * b[W_VRX]
+    vuy = (1.0 - xi) * a[W_VUY] + xi * b[W_VUY]
+    return True, uz + yd * rx, duz + yd * drx, rx, vuz + yd * vrx, vuy - dz * vrx
+
+
+@njit(cache=True, error_model="numpy")
+def vehicle_rhs(t, s, steer, p, road_z, road_geom, wind_u, wind_w, wind_geom, deck_wx, deck_win, deck_geom,
+                ds, rec):
     """Time derivative of the state; optionally records the output channels.
 
     Parameters
@@ -243,6 +319,9 @@ def vehicle_rhs(t, s, steer, p, road_z, road_geom, wind_u, wind_w, wind_geom, ds
         Road grid heights (ny, nx) [m] and (x0, dx, y0, dy) [m].
     wind_u, wind_w, wind_geom : ndarray
         Turbulent field components (nx, nt) [m/s] and their grid (x0, dx, t0, dt).
+    deck_wx, deck_win, deck_geom : ndarray
+        The bridge deck around the vehicle at this time (:func:`deck_surface`) and its
+        placement (layout.D_*); ``deck_geom[D_ON] == 0`` on the ground.
     ds : ndarray (27,)
         Output: the derivative.
     rec : ndarray (N_OUT,) or (0,)
@@ -285,11 +364,19 @@ def vehicle_rhs(t, s, steer, p, road_z, road_geom, wind_u, wind_w, wind_geom, ds
     ure2 = uxe * uxe + uye * uye + uze * uze
     ure = math.sqrt(ure2)
     lat = math.sqrt(uye * uye + uze * uze)
-    alpha = math.atan2(lat, -uxe) * p[P_YAW_SCALE]  # yaw (4.39), in the table's unit
-    if alpha < p[P_YAW_MIN]:
-        alpha = p[P_YAW_MIN]
-    elif alpha > p[P_YAW_MAX]:
-        alpha = p[P_YAW_MAX]
+    on_deck = deck_geom[D_ON] > 0.0 and 0.0 <= X - deck_geom[D_X0] <= deck_geom[D_LENGTH]
+    cb = P_COEF
+    db = P_DCOEF
+    yb = P_YAW_MIN
+    if on_deck and deck_geom[D_DECK_AERO] > 0.0:  # the set of the vehicle on the deck (6.25, Table 6.4)
+        cb = P_DECK_COEF
+        db = P_DECK_DCOEF
+        yb = P_DECK_YAW_MIN
+    alpha = math.atan2(lat, -uxe) * p[yb + 2]  # yaw (4.39), in the table's unit
+    if alpha < p[yb]:
+        alpha = p[yb]
+    elif alpha > p[yb + 1]:
+        alpha = p[yb + 1]
     beta = math.atan2(uze, abs(uye))  # incidence (4.40), from below positive
     # lateral share of the crossflow, cos(beta) signed by the side (docs/assumptions.md):
     # S, Y and R follow the lateral relative wind and vanish, continuously, without it
@@ -297,11 +384,11 @@ def vehicle_rhs(t, s, steer, p, road_z, road_geom, wind_u, wind_w, wind_geom, ds
     q = 0.5 * p[P_RHO] * ure2 * p[P_AF]
     qL = q * p[P_LV]
     # side-dependent coefficients are odd in the lateral wind: C(alpha) - C(0) (docs/assumptions.md)
-    cS = _poly(p, P_COEF, C_S, alpha) - p[P_COEF + 4 * C_S] + _poly(p, P_DCOEF, C_S, alpha) * beta
-    cL = _poly(p, P_COEF, C_L, alpha) + _poly(p, P_DCOEF, C_L, alpha) * beta
-    cP = _poly(p, P_COEF, C_P, alpha) + _poly(p, P_DCOEF, C_P, alpha) * beta
-    cY = _poly(p, P_COEF, C_Y, alpha) - p[P_COEF + 4 * C_Y] + _poly(p, P_DCOEF, C_Y, alpha) * beta
-    cR = _poly(p, P_COEF, C_R, alpha) - p[P_COEF + 4 * C_R] + _poly(p, P_DCOEF, C_R, alpha) * beta
+    cS = _poly(p, cb, C_S, alpha) - p[cb + 4 * C_S] + _poly(p, db, C_S, alpha) * beta
+    cL = _poly(p, cb, C_L, alpha) + _poly(p, db, C_L, alpha) * beta
+    cP = _poly(p, cb, C_P, alpha) + _poly(p, db, C_P, alpha) * beta
+    cY = _poly(p, cb, C_Y, alpha) - p[cb + 4 * C_Y] + _poly(p, db, C_Y, alpha) * beta
+    cR = _poly(p, cb, C_R, alpha) - p[cb + 4 * C_R] + _poly(p, db, C_R, alpha) * beta
     Fy = q * cS * side
     Fz = q * cL
     Mx = qL * cR * side
@@ -389,11 +476,25 @@ def vehicle_rhs(t, s, steer, p, road_z, road_geom, wind_u, wind_w, wind_geom, ds
         dYw = t01 * vwx + t11 * vwy + t21 * vwz
         dZw = t02 * vwx + t12 * vwy + t22 * vwz
         h, hX, hY = road_height(road_z, road_geom[0], road_geom[1], road_geom[2], road_geom[3], Xw, Yw)
+        # on the deck (6.29 to 6.34): the deck's displacement adds to the roughness, the
+        # contact point moves with the deck
+        ht = 0.0
+        vdy = 0.0
+        vdz = 0.0
+        wheel_on_deck = False
+        if deck_geom[D_ON] > 0.0:
+            wheel_on_deck, zb, zbx, zby, ht, vdy = deck_surface(
+                deck_wx, deck_win, Xw - deck_geom[D_X0], Yw + deck_geom[D_LANE_Y], deck_geom[D_SURFACE_DZ])
+            if wheel_on_deck:
+                h += zb
+                hX += zbx
+                hY += zby
+                vdz = ht
         # normal force (4.20, 4.21): compression of the tyre of undeformed radius h_a
         comp = p[P_HA] - (Zw - h)
         N = 0.0
         if comp > 0.0:
-            N = p[P_KLZ] * comp - p[P_CLZ] * (dZw - (hX * dXw + hY * dYw))
+            N = p[P_KLZ] * comp - p[P_CLZ] * (dZw - (hX * dXw + hY * dYw + ht))
             if N < 0.0:
                 N = 0.0
         # wheel frame (WCS): spin axis y* along the axle (from the right to the left wheel),
@@ -435,8 +536,12 @@ def vehicle_rhs(t, s, steer, p, road_z, road_geom, wind_u, wind_w, wind_geom, ds
             xx, xy, xz, yx, yy, yz, zy, zz = f_xx, f_xy, f_xz, f_yx, f_yy, f_yz, f_zy, f_zz
         else:
             xx, xy, xz, yx, yy, yz, zy, zz = r_xx, r_xy, r_xz, r_yx, r_yy, r_yz, r_zy, r_zz
-        vxs = vwx * xx + vwy * xy + vwz * xz
-        vys = vwx * yx + vwy * yy + vwz * yz
+        # velocity relative to the contact point (6.8, 6.9): less the deck's, in body axes
+        rvx = vwx - (t01 * vdy + t02 * vdz)
+        rvy = vwy - (t11 * vdy + t12 * vdz)
+        rvz = vwz - (t21 * vdy + t22 * vdz)
+        vxs = rvx * xx + rvy * xy + rvz * xz
+        vys = rvx * yx + rvy * yy + rvz * yz
         if vxs < 0.1:
             vxs = 0.1
         Fys = dugoff_lateral_force(vys / vxs, N, p[P_CY], p[P_MU])
@@ -459,6 +564,18 @@ def vehicle_rhs(t, s, steer, p, road_z, road_geom, wind_u, wind_w, wind_geom, ds
             rec[O_FY + i] = Fys
             rec[O_ZW + i] = Zw
             rec[O_YW + i] = Yw
+            rec[O_XW + i] = Xw
+            if wheel_on_deck:
+                # the tyre's force on the deck (6.28): minus the deck's force on the tyre, earth axes
+                zx = xy * yz - xz * yy
+                fbx = N * zx + Fys * yx
+                fby_t = N * zy + Fys * yy
+                fbz_t = N * zz + Fys * yz
+                rec[O_DECK_FY + i] = -(t01 * fbx + t11 * fby_t + t21 * fbz_t)
+                rec[O_DECK_FZ + i] = -(t02 * fbx + t12 * fby_t + t22 * fbz_t)
+            else:
+                rec[O_DECK_FY + i] = 0.0
+                rec[O_DECK_FZ + i] = 0.0
 
     if rec.shape[0] > 0:
         rec[O_T] = t
@@ -474,6 +591,12 @@ def vehicle_rhs(t, s, steer, p, road_z, road_geom, wind_u, wind_w, wind_geom, ds
         rec[O_WIND_Y] = UY
         rec[O_U_REL] = ure
         rec[O_YAW_WIND] = alpha
+        rec[O_ON_DECK] = 1.0 if on_deck else 0.0
+        zc = 0.0
+        if on_deck:
+            _, zc, _, _, _, _ = deck_surface(deck_wx, deck_win, X - deck_geom[D_X0], Y + deck_geom[D_LANE_Y],
+                                             deck_geom[D_SURFACE_DZ])
+        rec[O_DECK_Z] = zc
         # seat acceleration: a_cg + dw x r_s + w x (w x r_s), body axes
         sx = p[P_SEAT]
         sy = p[P_SEAT + 1]
@@ -527,9 +650,62 @@ def _steer(p, out, n, frac, dt, s_stage):
     return (-p[P_LAMBDA1] * (y - p[P_TARGET_Y]) - p[P_LAMBDA2] * vy_e) / p[P_STEER_RATIO]
 
 
+@njit(cache=True, error_model="numpy")
+def _blend(win0, win1, frac, win):
+    """The deck window at a fraction of the step: linear in time between its two ends."""
+    for r in range(win.shape[0]):
+        for c in range(win.shape[1]):
+            win[r, c] = (1.0 - frac) * win0[r, c] + frac * win1[r, c]
+
+
+@njit(cache=True, error_model="numpy")
+def rk4_step(n, dt, s, p, road_z, road_geom, wind_u, wind_w, wind_geom, deck_wx, win0, win1, deck_geom, out,
+             k1, k2, k3, k4, tmp, win):
+    """Advance the state ``s`` in place from t = n dt to (n + 1) dt by one RK4 step.
+
+    Stage 1 records the output channels of step n in ``out[n]`` (the driver's history).
+    ``win0`` and ``win1`` are the deck window at the two ends of the step (zero rows on the
+    ground); the stages see it interpolated linearly in time (``win`` is scratch space).
+    """
+    t = n * dt
+    half = 0.5 * dt
+    none = np.empty(0)
+    _blend(win0, win1, 0.0, win)
+    d1 = _steer(p, out, n, 0.0, dt, s)
+    vehicle_rhs(t, s, d1, p, road_z, road_geom, wind_u, wind_w, wind_geom, deck_wx, win, deck_geom, k1, out[n])
+    for j in range(N_STATE):
+        tmp[j] = s[j] + half * k1[j]
+    _blend(win0, win1, 0.5, win)
+    d2 = _steer(p, out, n, 0.5, dt, tmp)
+    vehicle_rhs(t + half, tmp, d2, p, road_z, road_geom, wind_u, wind_w, wind_geom, deck_wx, win, deck_geom, k2, none)
+    for j in range(N_STATE):
+        tmp[j] = s[j] + half * k2[j]
+    d3 = _steer(p, out, n, 0.5, dt, tmp)
+    vehicle_rhs(t + half, tmp, d3, p, road_z, road_geom, wind_u, wind_w, wind_geom, deck_wx, win, deck_geom, k3, none)
+    for j in range(N_STATE):
+        tmp[j] = s[j] + dt * k3[j]
+    _blend(win0, win1, 1.0, win)
+    d4 = _steer(p, out, n, 1.0, dt, tmp)
+    vehicle_rhs(t + dt, tmp, d4, p, road_z, road_geom, wind_u, wind_w, wind_geom, deck_wx, win, deck_geom, k4, none)
+    for j in range(N_STATE):
+        s[j] += dt / 6.0 * (k1[j] + 2.0 * k2[j] + 2.0 * k3[j] + k4[j])
+
+
+@njit(cache=True, error_model="numpy")
+def record_state(n, dt, s, p, road_z, road_geom, wind_u, wind_w, wind_geom, deck_wx, win, deck_geom, out, k1):
+    """Record the output channels of state ``s`` at t = n dt in ``out[n]``."""
+    d = _steer(p, out, n, 0.0, dt, s)
+    vehicle_rhs(n * dt, s, d, p, road_z, road_geom, wind_u, wind_w, wind_geom, deck_wx, win, deck_geom, k1, out[n])
+
+
+def no_deck() -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """The deck arguments of :func:`vehicle_rhs` on the ground."""
+    return np.zeros(0), np.zeros((0, N_WINDOW_COLS)), np.zeros(N_DECK_GEOM)
+
+
 @njit(cache=True, nogil=True, error_model="numpy")
 def integrate_vehicle(s0, p, road_z, road_geom, wind_u, wind_w, wind_geom, n_steps, dt):
-    """Fixed-step RK4 integration of the lorry (thesis 4.6.1, Figure 4.9).
+    """Fixed-step RK4 integration of the lorry on the ground (thesis 4.6.1, Figure 4.9).
 
     Parameters
     ----------
@@ -558,27 +734,11 @@ def integrate_vehicle(s0, p, road_z, road_geom, wind_u, wind_w, wind_geom, n_ste
     k3 = np.empty(N_STATE)
     k4 = np.empty(N_STATE)
     tmp = np.empty(N_STATE)
-    none = np.empty(0)
-    half = 0.5 * dt
+    deck_wx = np.zeros(0)
+    win = np.zeros((0, N_WINDOW_COLS))
+    deck_geom = np.zeros(N_DECK_GEOM)
     for n in range(n_steps):
-        t = n * dt
-        # stage 1 records the outputs of step n (the driver's history)
-        d1 = _steer(p, out, n, 0.0, dt, s)
-        vehicle_rhs(t, s, d1, p, road_z, road_geom, wind_u, wind_w, wind_geom, k1, out[n])
-        for j in range(N_STATE):
-            tmp[j] = s[j] + half * k1[j]
-        d2 = _steer(p, out, n, 0.5, dt, tmp)
-        vehicle_rhs(t + half, tmp, d2, p, road_z, road_geom, wind_u, wind_w, wind_geom, k2, none)
-        for j in range(N_STATE):
-            tmp[j] = s[j] + half * k2[j]
-        d3 = _steer(p, out, n, 0.5, dt, tmp)
-        vehicle_rhs(t + half, tmp, d3, p, road_z, road_geom, wind_u, wind_w, wind_geom, k3, none)
-        for j in range(N_STATE):
-            tmp[j] = s[j] + dt * k3[j]
-        d4 = _steer(p, out, n, 1.0, dt, tmp)
-        vehicle_rhs(t + dt, tmp, d4, p, road_z, road_geom, wind_u, wind_w, wind_geom, k4, none)
-        for j in range(N_STATE):
-            s[j] += dt / 6.0 * (k1[j] + 2.0 * k2[j] + 2.0 * k3[j] + k4[j])
-    d_end = _steer(p, out, n_steps, 0.0, dt, s)
-    vehicle_rhs(n_steps * dt, s, d_end, p, road_z, road_geom, wind_u, wind_w, wind_geom, k1, out[n_steps])
+        rk4_step(n, dt, s, p, road_z, road_geom, wind_u, wind_w, wind_geom, deck_wx, win, win, deck_geom, out,
+                 k1, k2, k3, k4, tmp, win)
+    record_state(n_steps, dt, s, p, road_z, road_geom, wind_u, wind_w, wind_geom, deck_wx, win, deck_geom, out, k1)
     return out, s

@@ -47,7 +47,10 @@ P_DRIVER_ON, P_LAMBDA1, P_LAMBDA2, P_DELAY_STEPS, P_TARGET_Y = 95, 96, 97, 98, 9
 P_SEAT = 100                    # 3: seat position in VCS (l3, b2, h2)
 P_STEER_RATIO = 103             # steering-wheel angle / road-wheel angle
 P_WIND_ONSET = 104              # time from which mean wind and turbulence act [s]
-N_PARAM = 105
+P_DECK_COEF = 105               # 5 x 4: the coefficient set used on a bridge deck (6.25, Table 6.4)
+P_DECK_DCOEF = 125              # 5 x 4: its incidence derivatives
+P_DECK_YAW_MIN, P_DECK_YAW_MAX, P_DECK_YAW_SCALE = 145, 146, 147
+N_PARAM = 148
 
 C_S, C_L, C_P, C_Y, C_R = 0, 1, 2, 3, 4
 
@@ -66,4 +69,21 @@ O_U_REL = 26                    # relative wind speed [m/s]
 O_YAW_WIND = 27                 # relative-wind yaw angle alpha_w [deg]
 O_SEAT_AY, O_SEAT_AZ = 28, 29   # seat acceleration along body y, z [m/s^2]
 O_VZ_EARTH = 30
-N_OUT = 31
+O_XW = 31                       # 4 wheel-centre longitudinal positions, earth frame [m]
+O_DECK_FY = 35                  # 4 lateral forces of the tyres on the deck, earth Y [N]
+O_DECK_FZ = 39                  # 4 vertical forces of the tyres on the deck, earth Z [N]
+O_ON_DECK = 43                  # 1.0 when the cg is over the deck
+O_DECK_Z = 44                   # deck vertical displacement under the cg [m]
+N_OUT = 45
+
+# ---- deck geometry passed to the kernel on a bridge (coupling.crossing) ---------------
+D_ON = 0                        # 1.0 when a deck exists
+D_X0 = 1                        # road X of the deck's first node [m]
+D_LANE_Y = 2                    # deck-axis Y of the vehicle's lane centre (vehicle Y = 0) [m]
+D_SURFACE_DZ = 3                # height of the road surface above the deck's axis [m]
+D_DECK_AERO = 4                 # 1.0: on the deck the vehicle uses the deck coefficient set
+D_LENGTH = 5                    # deck length [m]
+N_DECK_GEOM = 6
+# columns of the deck window: nodal uy, uz, rx, ry and their rates at the stage time
+W_UY, W_UZ, W_RX, W_RY, W_VUY, W_VUZ, W_VRX, W_VRY = 0, 1, 2, 3, 4, 5, 6, 7
+N_WINDOW_COLS = 8

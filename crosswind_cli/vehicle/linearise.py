@@ -15,7 +15,7 @@ import numpy as np
 
 from ..config.models import CaseConfig
 from . import layout as L
-from .kernel import vehicle_rhs
+from .kernel import no_deck, vehicle_rhs
 from .simulate import prepare
 
 BODY_COORDS = {
@@ -46,14 +46,15 @@ def jacobian(case: CaseConfig, eps: float = 1e-7) -> tuple[np.ndarray, np.ndarra
     dp = np.zeros(n)
     dm = np.zeros(n)
     none = np.empty(0)
+    deck = no_deck()
     for j in range(n):
         h = eps * max(1.0, abs(s0[j]))
         sp = s0.copy()
         sp[j] += h
         sm = s0.copy()
         sm[j] -= h
-        vehicle_rhs(0.0, sp, 0.0, p, road_z, road_geom, wind.field_u, wind.field_w, wind.field_geom, dp, none)
-        vehicle_rhs(0.0, sm, 0.0, p, road_z, road_geom, wind.field_u, wind.field_w, wind.field_geom, dm, none)
+        vehicle_rhs(0.0, sp, 0.0, p, road_z, road_geom, wind.field_u, wind.field_w, wind.field_geom, *deck, dp, none)
+        vehicle_rhs(0.0, sm, 0.0, p, road_z, road_geom, wind.field_u, wind.field_w, wind.field_geom, *deck, dm, none)
         J[:, j] = (dp - dm) / (2 * h)
     return J, s0
 

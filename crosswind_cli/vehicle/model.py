@@ -20,7 +20,7 @@ from ..config.models import CaseConfig
 from ..road.roughness import RoadGrid
 from ..wind.inputs import WindInput
 from . import layout as L
-from .kernel import vehicle_rhs
+from .kernel import no_deck, vehicle_rhs
 
 
 class EquilibriumError(ConfigError):
@@ -75,6 +75,14 @@ def pack_parameters(case: CaseConfig, wind: WindInput) -> np.ndarray:
     p[L.P_COEF : L.P_COEF + 20] = coef
     p[L.P_DCOEF : L.P_DCOEF + 20] = dcoef
     p[L.P_YAW_MIN], p[L.P_YAW_MAX], p[L.P_YAW_SCALE] = ymin, ymax, scale
+    # the set used on a bridge deck (6.25): the deck set unless the crossing keeps the ground's
+    on_deck = case.aerodynamics.vehicle
+    if case.bridge is not None and case.bridge.crossing.vehicle_coefficients == "deck":
+        on_deck = case.aerodynamics.vehicle_on_deck
+    coef, dcoef, ymin, ymax, scale = pack_coefficients(on_deck)
+    p[L.P_DECK_COEF : L.P_DECK_COEF + 20] = coef
+    p[L.P_DECK_DCOEF : L.P_DECK_DCOEF + 20] = dcoef
+    p[L.P_DECK_YAW_MIN], p[L.P_DECK_YAW_MAX], p[L.P_DECK_YAW_SCALE] = ymin, ymax, scale
     p[L.P_WIND_SIDE] = wind.side
     p[L.P_WIND_MEAN] = wind.mean_speed
     p[L.P_WIND_VERT] = wind.vertical_speed
@@ -151,7 +159,7 @@ def static_equilibrium(
     def residual(x: np.ndarray) -> np.ndarray:
         s = state(x)
         # evaluated just before t = 0, so that a gust starting at t = 0 is not yet on
-        vehicle_rhs(-1e-9, s, 0.0, p, road_z, road_geom, wind.field_u, wind.field_w, wind.field_geom, ds, none)
+        vehicle_rhs(-1e-9, s, 0.0, p, road_z, road_geom, wind.field_u, wind.field_w, wind.field_geom, *no_deck(), ds, none)
         return ds[residual_idx].copy()
 
     sol = optimize.root(residual, s0[unknowns], method="hybr", tol=1e-12)

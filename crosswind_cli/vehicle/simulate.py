@@ -74,6 +74,8 @@ class RunResult:
     metrics: SafetyMetrics
     history: dict[str, np.ndarray] = field(default_factory=dict)
     comfort: object | None = None  # assessment.ride.ComfortResult when comfort is enabled
+    bridge: object | None = None  # bridge.buffeting.BridgeRun of a crossing
+    iterations: np.ndarray | None = None  # vehicle-bridge iterations per step of a crossing
 
     def point_metrics(self) -> dict:
         """The per-point metrics a sweep records: safety, and comfort when evaluated."""
@@ -90,18 +92,20 @@ FIELD_MARGIN = 20.0
 """Road length added beyond the vehicle's last position when a field covers the run [m]."""
 
 
-def field_extent(case: CaseConfig) -> tuple[float, float]:
-    """Road length [m] and duration [s] a turbulent field must cover for this run."""
+def field_extent(case: CaseConfig, min_length: float = 0.0) -> tuple[float, float]:
+    """Road length [m] and duration [s] a turbulent field must cover for this run; at least
+    ``min_length`` of road (a bridge's far end) [m]."""
     t_end = case.end_time()
-    return case.vehicle.speed * t_end + FIELD_MARGIN, t_end + 1.0
+    return max(case.vehicle.speed * t_end, min_length) + FIELD_MARGIN, t_end + 1.0
 
 
-def wind_field_for(case: CaseConfig, seed: int):
-    """The turbulent field of a case (None without turbulence), cached in-process."""
+def wind_field_for(case: CaseConfig, seed: int, min_length: float = 0.0):
+    """The turbulent field of a case (None without turbulence), cached in-process; it covers
+    at least ``min_length`` of road [m]."""
     turb = case.wind.turbulence
     if turb is None:
         return None
-    need_length, need_duration = field_extent(case)
+    need_length, need_duration = field_extent(case, min_length)
     length = turb.length if turb.length is not None else need_length
     duration = turb.duration if turb.duration is not None else need_duration
     if length < need_length - FIELD_MARGIN or duration < case.end_time():
@@ -116,17 +120,18 @@ def wind_field_for(case: CaseConfig, seed: int):
     return cached_field(turb, case.wind.mean_speed, length, duration, seed, rngs)
 
 
-def prepare(case: CaseConfig, seed: int):
-    """Pack a case into the kernel's arrays (done once per run, outside the kernel)."""
-    wind = build_wind_input(case.wind, wind_field_for(case, seed))
+def prepare(case: CaseConfig, seed: int, min_length: float = 0.0):
+    """Pack a case into the kernel's arrays (done once per run, outside the kernel); the wind
+    field covers at least ``min_length`` of road [m]."""
+    wind = build_wind_input(case.wind, wind_field_for(case, seed, min_length))
     p = pack_parameters(case, wind)
     road_z, road_geom = road_arrays(road_for(case, seed))
     s0 = static_equilibrium(p, road_z, road_geom, wind, lateral_position=0.0)
     return p, road_z, road_geom, wind, s0
 
 
-def simulate(case: CaseConfig, seed: int | None = None) -> RunResult:
-    """Run one case.
+def simulate(case: CaseConfig, seed: int | None = None, base_dir=None) -> RunResult:
+    """Run one case: on the ground, or crossing the case's bridge (``coupling.crossing``).
 
     Parameters
     ----------
@@ -134,12 +139,23 @@ def simulate(case: CaseConfig, seed: int | None = None) -> RunResult:
         The validated case.
     seed : int, optional
         Seed of the point's random streams; the case's ``seed`` by default.
+    base_dir : path, optional
+        Folder that relative bridge-file paths are taken from (the config's folder).
     """
     seed = case.seed if seed is None else int(seed)
+    if case.bridge is not None:
+        from ..coupling.crossing import simulate_crossing
+
+        return simulate_crossing(case, seed, base_dir)
     p, road_z, road_geom, wind, s0 = prepare(case, seed)
     dt = case.simulation.time_step
     n_steps = int(round(case.end_time() / dt))
     out, _ = integrate_vehicle(s0, p, road_z, road_geom, wind.field_u, wind.field_w, wind.field_geom, n_steps, dt)
+    return run_result(case, seed, out, s0)
+
+
+def run_result(case: CaseConfig, seed: int, out: np.ndarray, s0: np.ndarray) -> RunResult:
+    """Histories, safety metrics and (when on) comfort of the kernel's output channels."""
     history = {name: out[:, col] for name, (col, _, _) in HISTORY_CHANNELS.items()}
     ltr_f, ltr_r, ltr_v = load_transfer_ratios(history["wheel_Fz"])
     history["ltr_f"] = ltr_f
@@ -163,10 +179,14 @@ HISTORY_UNITS = {name: unit for name, (_, unit, _) in HISTORY_CHANNELS.items()} 
     "ltr_r": "1",
     "ltr_v": "1",
     "lateral_displacement": "m",
+    "vehicle_on_deck": "1",
+    "deck_vertical_under_vehicle": "m",
 }
 HISTORY_DESCRIPTIONS = {name: desc for name, (_, _, desc) in HISTORY_CHANNELS.items()} | {
     "ltr_f": "load transfer ratio of the front axle (4.53a)",
     "ltr_r": "load transfer ratio of the rear axle (4.53b)",
     "ltr_v": "load transfer ratio of the whole vehicle (4.54)",
     "lateral_displacement": "lateral displacement of the cg from its lane",
+    "vehicle_on_deck": "true while the cg is over the bridge deck",
+    "deck_vertical_under_vehicle": "vertical displacement of the deck surface under the cg",
 }

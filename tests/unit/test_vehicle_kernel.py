@@ -7,7 +7,7 @@ import pytest
 
 from crosswind_cli.config.models import CaseConfig
 from crosswind_cli.vehicle import layout as L
-from crosswind_cli.vehicle.kernel import dugoff_lateral_force, vehicle_rhs
+from crosswind_cli.vehicle.kernel import dugoff_lateral_force, no_deck, vehicle_rhs
 from crosswind_cli.vehicle.model import GRAVITY, pack_parameters, road_arrays, static_equilibrium
 from crosswind_cli.vehicle.simulate import road_for
 from crosswind_cli.wind.inputs import build_wind_input
@@ -57,7 +57,7 @@ def test_static_equilibrium_carries_the_weight():
     s = static_equilibrium(p, road_z, road_geom, wind)
     rec = np.zeros(L.N_OUT)
     ds = np.zeros(L.N_STATE)
-    vehicle_rhs(0.0, s, 0.0, p, road_z, road_geom, wind.field_u, wind.field_w, wind.field_geom, ds, rec)
+    vehicle_rhs(0.0, s, 0.0, p, road_z, road_geom, wind.field_u, wind.field_w, wind.field_geom, *no_deck(), ds, rec)
     fz = rec[L.O_FZ : L.O_FZ + 4]
     g = GRAVITY
     total = (vp.body_mass + 2 * vp.front_wheel_mass + 2 * vp.rear_wheel_mass) * g
@@ -80,7 +80,7 @@ def test_wheel_off_the_road_has_no_normal_force():
     s[L.s_wheel(0, 1)] += 0.2  # lift W1's centre 0.2 m relative to the body
     rec = np.zeros(L.N_OUT)
     ds = np.zeros(L.N_STATE)
-    vehicle_rhs(0.0, s, 0.0, p, road_z, road_geom, wind.field_u, wind.field_w, wind.field_geom, ds, rec)
+    vehicle_rhs(0.0, s, 0.0, p, road_z, road_geom, wind.field_u, wind.field_w, wind.field_geom, *no_deck(), ds, rec)
     assert rec[L.O_FZ] == 0.0
     assert rec[L.O_FY] == 0.0
     assert rec[L.O_FZ + 1] > 0
@@ -96,7 +96,7 @@ def test_gravity_in_body_axes_with_roll():
     s[L.S_Z] = 100.0  # far above the road
     s[L.S_ROLL] = 0.3
     ds = np.zeros(L.N_STATE)
-    vehicle_rhs(0.0, s, 0.0, p, road_z, road_geom, wind.field_u, wind.field_w, wind.field_geom, ds, np.empty(0))
+    vehicle_rhs(0.0, s, 0.0, p, road_z, road_geom, wind.field_u, wind.field_w, wind.field_geom, *no_deck(), ds, np.empty(0))
     # free fall: d(v_y)/dt = -g sin(phi) cos(theta), d(v_z)/dt = -g cos(phi) cos(theta)
     assert ds[L.S_VY] == pytest.approx(-GRAVITY * np.sin(0.3))
     assert ds[L.S_VZ] == pytest.approx(-GRAVITY * np.cos(0.3))

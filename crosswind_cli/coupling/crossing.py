@@ -1,0 +1,141 @@
+"""A vehicle crossing the bridge: the coupled road vehicle-bridge-wind run (thesis 6.2 to 6.8).
+
+Packs the case once into arrays (the lorry as on the ground, the bridge's modal system with
+its self-excited loads, the deck's wind loads from the same wind realisation as the
+vehicle's, the influence factors of Tables 6.1 to 6.3) and calls the jitted loop of
+:mod:`.kernel`. The road runs from the vehicle's start over the approach
+(``bridge.crossing.approach_length``), the deck and beyond; off the deck it is the ground of
+part 1. One wind field covers the approach and the deck.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+
+from ..aerodynamics.deck_influence import influence_table, vehicle_wind_angle
+from ..bridge.buffeting import BridgeRun, deck_wind_loads, modal_loads, modal_system, modes_for
+from ..config.loading import ConfigError
+from ..config.models import CaseConfig
+from ..vehicle import layout as L
+from ..vehicle.simulate import RunResult, prepare, run_result
+from .kernel import integrate_crossing
+
+BETA, GAMMA = 0.25, 0.5
+"""Newmark's average acceleration, as for the bridge alone."""
+
+
+class CouplingError(RuntimeError):
+    """A step of the vehicle-bridge iteration did not converge."""
+
+
+def lane_y(case: CaseConfig) -> float:
+    """Deck-axis Y of the lane's centre [m]: upwind is -Y for wind from the right."""
+    side = 1.0 if case.wind.from_side == "right" else -1.0
+    sign = -side if case.bridge.crossing.lane_side == "upwind" else side
+    return sign * case.bridge.crossing.lane_offset
+
+
+def _check(case: CaseConfig, reach: float) -> None:
+    br = case.bridge
+    if abs(br.time_step - case.simulation.time_step) > 1e-12:
+        raise ConfigError(
+            f"bridge.time_step ({br.time_step:g} s) must equal simulation.time_step ({case.simulation.time_step:g} s) "
+            "for a crossing: the vehicle and the bridge are iterated within every step"
+        )
+    if case.wind.onset != 0.0:
+        raise ConfigError("wind.onset: a crossing needs the wind from t = 0 (the bridge starts in its static "
+                          "equilibrium under the mean wind); set 0")
+    if br.crossing.approach_length < reach:
+        raise ConfigError(
+            f"bridge.crossing.approach_length: {br.crossing.approach_length:g} m is shorter than the vehicle's "
+            f"reach {reach:.1f} m; the vehicle must start on the approach road"
+        )
+
+
+def simulate_crossing(case: CaseConfig, seed: int, base_dir=None) -> RunResult:
+    """The vehicle of ``case`` crossing its bridge (thesis 6.7); see the module docstring."""
+    br = case.bridge
+    cr = br.crossing
+    vp = case.vehicle.parameters
+    reach = max(vp.cg_to_front_axle, vp.cg_to_rear_axle) + vp.tyre_radius + 5.0
+    _check(case, reach)
+    modes = modes_for(case, base_dir)
+    x_nodes = modes.deck_x
+    deck_x = np.ascontiguousarray(x_nodes - x_nodes[0], dtype=float)
+    length = float(deck_x[-1])
+    p, road_z, road_geom, wind, s0 = prepare(case, seed, min_length=cr.approach_length + length)
+    dt = case.simulation.time_step
+    n_steps = int(round(case.end_time() / dt))
+
+    shapes = np.moveaxis(modes.deck_shapes(), 0, 2)  # (n_deck, 6, N)
+    phi = np.ascontiguousarray(shapes[:, [1, 2, 3, 4], :])  # uy, uz, rx, ry
+    field = None
+    if wind.has_field:
+        from ..vehicle.simulate import wind_field_for
+
+        field = wind_field_for(case, seed, min_length=cr.approach_length + length)
+    loads = deck_wind_loads(case, modes, field, cr.approach_length, case.end_time())
+    t_w = loads.t
+    wind_dt = float(t_w[1] - t_w[0])
+    if not np.allclose(np.diff(t_w), wind_dt, rtol=1e-9, atol=1e-12):
+        raise ValueError("the wind samples must be uniform in time")
+    f_wind = np.ascontiguousarray(modal_loads(loads.nodal, shapes))
+    f_static = modal_loads(loads.static, shapes)
+    system = modal_system(case, modes)
+    lu, piv = system.effective_stiffness_lu(dt, BETA, GAMMA)
+    al, be = system.lag_coefficients(dt)
+    q0 = np.linalg.solve(system.Ke, f_static)
+    v0 = np.zeros_like(q0)
+    a0 = np.linalg.solve(system.Me, f_wind[0] - system.Ke @ q0)
+
+    table = influence_table()
+    alpha_wv = vehicle_wind_angle(case.wind.mean_speed, case.vehicle.speed)
+    lo, hi = table.get("yaw_range", [30.0, 90.0])
+    a = min(max(alpha_wv, lo), hi)
+    r_seg = np.array([[c0 + c1 * a + c2 * a * a for c0, c1, c2 in table[name]] for name in ("drag", "lift", "moment")])
+    seg_len = vp.reference_length * float(table.get("segment_length_in_vehicle_lengths", 1.0 / 3.0))
+    j_min = int(min(table["segments"]))
+
+    mid = int(np.argmin(np.abs(deck_x - 0.5 * length)))
+    phi_mid = np.ascontiguousarray(shapes[mid, 1:4, :])
+    deck_geom = np.zeros(L.N_DECK_GEOM)
+    deck_geom[L.D_ON] = 1.0
+    deck_geom[L.D_X0] = cr.approach_length
+    deck_geom[L.D_LANE_Y] = lane_y(case)
+    deck_geom[L.D_SURFACE_DZ] = cr.surface_height
+    deck_geom[L.D_DECK_AERO] = 1.0
+    deck_geom[L.D_LENGTH] = length
+
+    out, bridge, iterations, failed = integrate_crossing(
+        s0, p, road_z, road_geom, wind.field_u, wind.field_w, wind.field_geom, deck_geom,
+        deck_x, phi, np.ascontiguousarray(system.Me), np.ascontiguousarray(system.Ce), lu, piv, system.E, al, be,
+        q0, v0, a0, f_wind, np.ascontiguousarray(loads.nodal), float(t_w[0]), wind_dt,
+        np.ascontiguousarray(r_seg), seg_len, j_min, 1.0 if cr.deck_influence else 0.0,
+        phi_mid, reach, n_steps, dt, BETA, GAMMA, cr.tolerance, cr.max_iterations)
+    if failed >= 0:
+        raise CouplingError(
+            f"the vehicle-bridge iteration did not converge at t = {(failed + 1) * dt:.3f} s within "
+            f"bridge.crossing.max_iterations = {cr.max_iterations} (tolerance {cr.tolerance:g}); the vehicle was at "
+            f"X = {out[failed, L.O_X]:.1f} m"
+        )
+    result = run_result(case, seed, out, s0)
+    result.history["vehicle_on_deck"] = out[:, L.O_ON_DECK] > 0.5
+    result.history["deck_vertical_under_vehicle"] = out[:, L.O_DECK_Z].copy()
+    t = out[:, L.O_T]
+    result.bridge = BridgeRun(t=t, midspan_lateral=bridge[:, 0].copy(), midspan_vertical=bridge[:, 1].copy(),
+                              midspan_torsion=bridge[:, 2].copy(), modes=modes,
+                              modal_frequencies=modes.frequencies_hz, modal_damping=system.xi,
+                              coefficients=loads.coefficients)
+    result.iterations = iterations
+    return result
+
+
+def deck_entry_times(case: CaseConfig, length: float) -> dict[str, float]:
+    """When the cg enters the deck, reaches midspan and leaves it at the case's speed [s]
+    (the kinematics of thesis 6.8)."""
+    a = case.bridge.crossing.approach_length
+    v = case.vehicle.speed
+    return {"enter": a / v, "midspan": (a + 0.5 * length) / v, "leave": (a + length) / v}
+
+
+__all__ = ["CouplingError", "deck_entry_times", "lane_y", "simulate_crossing"]

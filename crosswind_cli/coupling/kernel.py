@@ -1,0 +1,318 @@
+"""The coupled road vehicle-bridge-wind time loop as one Numba kernel (thesis 6.2, 6.6, 6.7).
+
+Each step from t_n to t_n+1 follows the thesis's scheme (6.7, steps 1 to 7):
+
+1. the deck's wind loads at t_n+1 (static plus buffeting, 6.14 to 6.23) and, with the
+   influence factors on, their change on the 21 segments around the vehicle (6.16 to 6.23);
+2. a first guess of the deck's modal displacements at t_n+1 from the tyre forces of t_n;
+3. the vehicle's RK4 step over the deck moving from its state at t_n to the guess (the
+   surface under each tyre interpolated with the beam's shape functions, 6.29 to 6.34);
+4. the tyre forces at t_n+1 projected on the modes (6.28) and the bridge's Newmark-beta step
+   (the effective stiffness factorised once, the self-excited lag states implicit);
+5. steps 3 and 4 repeated until the modal displacements change by less than the tolerance.
+
+A step that does not converge within the iteration limit stops the kernel, which returns
+its index; the caller raises. No Python runs per step.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+from numba import njit
+
+from ..bridge.newmark import (
+    _lu_solve,
+    newmark_history_load,
+    newmark_lag_update,
+    newmark_velocity_acceleration,
+)
+from ..bridge.shape_functions import hermite_cubic
+from ..vehicle.kernel import grid_cell, record_state, rk4_step
+from ..vehicle.layout import (
+    D_LANE_Y,
+    D_SURFACE_DZ,
+    D_X0,
+    N_OUT,
+    N_STATE,
+    N_WINDOW_COLS,
+    O_DECK_FY,
+    O_DECK_FZ,
+    O_XW,
+    O_YW,
+    P_SPEED,
+)
+
+# components of the deck shapes the kernel takes: phi[node, c, mode]
+PHI_UY, PHI_UZ, PHI_RX, PHI_RY = 0, 1, 2, 3
+
+
+@njit(cache=True, error_model="numpy")
+def _locate(x, xd):
+    """Element k with x[k] <= xd <= x[k+1] (clamped), and the local coordinate xi."""
+    n = x.shape[0]
+    k = np.searchsorted(x, xd) - 1
+    if k < 0:
+        k = 0
+    elif k > n - 2:
+        k = n - 2
+    le = x[k + 1] - x[k]
+    return k, le, (xd - x[k]) / le
+
+
+@njit(cache=True, error_model="numpy")
+def shape_values(x, phi, xd, yd, dz, out):
+    """Work-equivalent displacements of every mode at a surface point (the point's earth Y and
+    Z motion per unit modal coordinate) into ``out`` (2, N): row 0 lateral, row 1 vertical.
+
+    Vertical: Hermite cubic of uz and -ry plus yd times the linear rx (6.30, 6.31); lateral:
+    linear uy minus dz times rx (the surface lies dz above the axis).
+    """
+    k, le, xi = _locate(x, xd)
+    h1, h2, h3, h4 = hermite_cubic(xi, le)
+    for r in range(phi.shape[2]):
+        rx = (1.0 - xi) * phi[k, PHI_RX, r] + xi * phi[k + 1, PHI_RX, r]
+        uz = (h1 * phi[k, PHI_UZ, r] - h2 * phi[k, PHI_RY, r] + h3 * phi[k + 1, PHI_UZ, r]
+              - h4 * phi[k + 1, PHI_RY, r])
+        uy = (1.0 - xi) * phi[k, PHI_UY, r] + xi * phi[k + 1, PHI_UY, r]
+        out[0, r] = uy - dz * rx
+        out[1, r] = uz + yd * rx
+
+
+@njit(cache=True, error_model="numpy")
+def tyre_modal_forces(x, phi, rec, deck_geom, buf, f):
+    """Generalised forces ``f`` (N,) of the four tyres' forces on the deck recorded in ``rec``
+    (6.28); a tyre off the deck has zero force there."""
+    for r in range(f.shape[0]):
+        f[r] = 0.0
+    length = x[x.shape[0] - 1]
+    for i in range(4):
+        fy = rec[O_DECK_FY + i]
+        fz = rec[O_DECK_FZ + i]
+        if fy == 0.0 and fz == 0.0:
+            continue
+        xd = rec[O_XW + i] - deck_geom[D_X0]
+        if xd < 0.0 or xd > length:
+            continue
+        shape_values(x, phi, xd, rec[O_YW + i] + deck_geom[D_LANE_Y], deck_geom[D_SURFACE_DZ], buf)
+        for r in range(f.shape[0]):
+            f[r] += fy * buf[0, r] + fz * buf[1, r]
+
+
+@njit(cache=True, error_model="numpy")
+def deck_window(x, phi, q, v, lo, hi, wx, win):
+    """Nodal uy, uz, rx, ry and their rates of deck nodes lo..hi-1 from modal q, v."""
+    for j in range(hi - lo):
+        node = lo + j
+        wx[j] = x[node]
+        for c in range(4):
+            du = 0.0
+            dv = 0.0
+            for r in range(q.shape[0]):
+                du += phi[node, c, r] * q[r]
+                dv += phi[node, c, r] * v[r]
+            win[j, c] = du
+            win[j, 4 + c] = dv
+
+
+@njit(cache=True, error_model="numpy")
+def _interp_rows(table, t0, dt_table, t, out):
+    """Row of ``table`` (n_t, N) at time t, linear between samples t0 + k dt_table, clamped."""
+    k, k1, w = grid_cell((t - t0) / dt_table, table.shape[0])
+    for r in range(out.shape[0]):
+        out[r] = (1.0 - w) * table[k, r] + w * table[k1, r]
+
+
+@njit(cache=True, error_model="numpy")
+def influence_modal_forces(x, phi, nodal, t0, dt_table, t, xc, r_seg, seg_len, j_min, f):
+    """Add to ``f`` the generalised forces of the change of the deck's wind loads near the
+    vehicle: (R_j - 1) times the nodal loads (6.16 to 6.23) on the segments j around the
+    vehicle's centre ``xc`` (deck coordinate). ``nodal``: (n_deck, 3, n_t) Y, Z, X-moment."""
+    n_seg = r_seg.shape[1]
+    k, k1, w = grid_cell((t - t0) / dt_table, nodal.shape[2])
+    reach = (n_seg // 2 + 0.5) * seg_len
+    lo = np.searchsorted(x, xc - reach)
+    hi = np.searchsorted(x, xc + reach, side="right")
+    for node in range(lo, hi):
+        j = int(np.rint((x[node] - xc) / seg_len)) - j_min
+        if j < 0 or j >= n_seg:
+            continue
+        for c in range(3):
+            load = ((1.0 - w) * nodal[node, c, k] + w * nodal[node, c, k1]) * (r_seg[c, j] - 1.0)
+            if load == 0.0:
+                continue
+            for r in range(f.shape[0]):
+                f[r] += load * phi[node, c, r]
+
+
+@njit(cache=True, error_model="numpy")
+def accept_iterate(new, guess, tol):
+    """Copy the new iterate into ``guess``; True when it moved by at most ``tol`` times its
+    largest component (or not at all)."""
+    change = 0.0
+    scale = 0.0
+    for r in range(new.shape[0]):
+        change = max(change, abs(new[r] - guess[r]))
+        scale = max(scale, abs(new[r]))
+        guess[r] = new[r]
+    return change <= tol * scale or change == 0.0
+
+
+@njit(cache=True, nogil=True, error_model="numpy")
+def integrate_crossing(s0, p, road_z, road_geom, wind_u, wind_w, wind_geom, deck_geom,
+                       deck_x, phi, Me, Ce, lu, piv, E, al, be, q0, v0, a0,
+                       f_wind, nodal_wind, wind_t0, wind_dt, r_seg, seg_len, j_min, influence_on,
+                       phi_mid, reach, n_steps, dt, beta, gamma, tol, max_iter):
+    """The coupled crossing; see the module docstring.
+
+    Parameters
+    ----------
+    s0, p, road_z, road_geom, wind_u, wind_w, wind_geom : ndarray
+        The vehicle's initial state, parameters, road and wind (``vehicle.kernel``).
+    deck_geom : ndarray (layout.N_DECK_GEOM,)
+        The deck's placement on the road (layout.D_*).
+    deck_x : ndarray (n_deck,)
+        Deck nodes' positions from the first [m], increasing.
+    phi : ndarray (n_deck, 4, N)
+        Mass-normalised deck shapes uy, uz, rx, ry.
+    Me, Ce, lu, piv, E, al, be : ndarray
+        Modal mass and damping (self-excited parts included), LU factors of the effective
+        stiffness, lag-state matrices and coefficients (``bridge.modal.ModalSystem``).
+    q0, v0, a0 : ndarray (N,)
+        Initial modal displacements, velocities and accelerations.
+    f_wind : ndarray (n_t, N)
+        Generalised wind forces of the pure deck at the wind samples.
+    nodal_wind : ndarray (n_deck, 3, n_t)
+        Nodal wind loads (Y, Z, X-moment) for the influence factors.
+    wind_t0, wind_dt : float
+        Time of the first wind sample and their spacing [s].
+    r_seg : ndarray (3, n_seg)
+        Influence factors of the drag, lift and moment per segment; seg_len [m]; j_min the
+        first segment's number; influence_on 1.0 to apply them.
+    phi_mid : ndarray (3, N)
+        Midspan lateral, vertical and torsional shapes.
+    reach : float
+        Half-length of the deck window around the cg that covers all tyres [m].
+    n_steps, dt, beta, gamma, tol, max_iter
+        Steps, step [s], Newmark parameters, convergence tolerance and iteration limit.
+
+    Returns
+    -------
+    out : ndarray (n_steps + 1, N_OUT)
+    bridge : ndarray (n_steps + 1, 3)
+        Midspan lateral [m], vertical [m] and torsional [rad] displacements.
+    iterations : ndarray (n_steps,) of int64
+        Vehicle-bridge iterations used in each step.
+    failed_step : int
+        -1, or the step that did not converge (the outputs end there).
+    """
+    n_modes = q0.shape[0]
+    n_deck = deck_x.shape[0]
+    length = deck_x[n_deck - 1]
+    out = np.zeros((n_steps + 1, N_OUT))
+    bridge = np.zeros((n_steps + 1, 3))
+    iterations = np.zeros(n_steps, dtype=np.int64)
+    s = s0.copy()
+    trial = np.empty(N_STATE)
+    k1 = np.empty(N_STATE)
+    k2 = np.empty(N_STATE)
+    k3 = np.empty(N_STATE)
+    k4 = np.empty(N_STATE)
+    tmp = np.empty(N_STATE)
+    q = q0.copy()
+    v = v0.copy()
+    a = a0.copy()
+    qn = np.empty(n_modes)
+    vn = np.empty(n_modes)
+    an = np.empty(n_modes)
+    guess = np.empty(n_modes)
+    zeta = np.zeros((E.shape[0], n_modes))
+    base = np.empty(n_modes)
+    rhs = np.empty(n_modes)
+    fw = np.empty(n_modes)
+    fv = np.empty(n_modes)
+    mterm = np.empty(n_modes)
+    cterm = np.empty(n_modes)
+    buf = np.empty((2, n_modes))
+    max_win = n_deck
+    wx = np.empty(max_win)
+    win0_all = np.empty((max_win, N_WINDOW_COLS))
+    win1_all = np.empty((max_win, N_WINDOW_COLS))
+    scratch_all = np.empty((max_win, N_WINDOW_COLS))
+    speed = p[P_SPEED]
+
+    # t = 0: record the vehicle and the bridge
+    lo, hi = 0, 0
+    record_state(0, dt, s, p, road_z, road_geom, wind_u, wind_w, wind_geom, wx[:0], win0_all[:0], deck_geom, out, k1)
+    for c in range(3):
+        acc = 0.0
+        for r in range(n_modes):
+            acc += phi_mid[c, r] * q[r]
+        bridge[0, c] = acc
+
+    for n in range(n_steps):
+        t1 = (n + 1) * dt
+        # the deck nodes the tyres can reach during the step
+        xc = s[0] - deck_geom[D_X0]
+        lo = np.searchsorted(deck_x, xc - reach) - 1
+        hi = np.searchsorted(deck_x, xc + speed * dt + reach) + 1
+        if lo < 0:
+            lo = 0
+        if hi > n_deck:
+            hi = n_deck
+        if xc + speed * dt + reach < 0.0 or xc - reach > length:
+            hi = lo
+        nw = hi - lo
+        wxs = wx[:nw]
+        win0 = win0_all[:nw]
+        win1 = win1_all[:nw]
+        scratch = scratch_all[:nw]
+        deck_window(deck_x, phi, q, v, lo, hi, wxs, win0)
+        # wind loads at t_n+1, with the vehicle's influence around its position then
+        _interp_rows(f_wind, wind_t0, wind_dt, t1, fw)
+        if influence_on > 0.0:
+            influence_modal_forces(deck_x, phi, nodal_wind, wind_t0, wind_dt, t1, xc + speed * dt, r_seg, seg_len,
+                                   j_min, fw)
+        newmark_history_load(Me, Ce, E, al, be, q, v, a, zeta, dt, beta, gamma, mterm, cterm, base)
+        for r in range(n_modes):
+            base[r] += fw[r]
+        # first guess: the tyre forces of t_n
+        tyre_modal_forces(deck_x, phi, out[n], deck_geom, buf, fv)
+        for r in range(n_modes):
+            rhs[r] = base[r] + fv[r]
+        _lu_solve(lu, piv, rhs, guess)
+        converged = False
+        it = 0
+        while it < max_iter:
+            it += 1
+            newmark_velocity_acceleration(guess, q, v, a, dt, beta, gamma, vn, an)
+            deck_window(deck_x, phi, guess, vn, lo, hi, wxs, win1)
+            for j in range(N_STATE):
+                trial[j] = s[j]
+            rk4_step(n, dt, trial, p, road_z, road_geom, wind_u, wind_w, wind_geom, wxs, win0, win1, deck_geom, out,
+                     k1, k2, k3, k4, tmp, scratch)
+            record_state(n + 1, dt, trial, p, road_z, road_geom, wind_u, wind_w, wind_geom, wxs, win1, deck_geom,
+                         out, k1)
+            tyre_modal_forces(deck_x, phi, out[n + 1], deck_geom, buf, fv)
+            for r in range(n_modes):
+                rhs[r] = base[r] + fv[r]
+            _lu_solve(lu, piv, rhs, qn)
+            if accept_iterate(qn, guess, tol):
+                converged = True
+                break
+        iterations[n] = it
+        if not converged:
+            return out[: n + 2], bridge[: n + 2], iterations[: n + 1], n
+        for j in range(N_STATE):
+            s[j] = trial[j]
+        newmark_velocity_acceleration(qn, q, v, a, dt, beta, gamma, vn, an)
+        newmark_lag_update(zeta, al, be, q, qn)
+        for r in range(n_modes):
+            q[r] = qn[r]
+            v[r] = vn[r]
+            a[r] = an[r]
+        for c in range(3):
+            acc = 0.0
+            for r in range(n_modes):
+                acc += phi_mid[c, r] * q[r]
+            bridge[n + 1, c] = acc
+    return out, bridge, iterations, -1
