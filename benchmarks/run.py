@@ -5,7 +5,8 @@ Prints:
 * first-run compile time of the kernels (empty numba cache) and warm start-up of `cw`;
 * warm wall time of `cw sweep configs/ground.yaml` (the Figure 4.30 study) on all cores;
 * the bridge: modal Newmark per step, 100 s of buffeting, the full FE system per step and
-  OpenSeesPy's transient analysis of the exported model per step (where it installs).
+  OpenSeesPy's transient analysis of the exported model per step (where it installs);
+* the coupled crossing: one full crossing at 60 km/h and the Figure 6.36 sweep.
 """
 
 from __future__ import annotations
@@ -179,6 +180,19 @@ def opensees_transient_ms_per_step(n_steps: int = 1000) -> float | None:
     return float(found[0][1]) / n_steps * 1e3
 
 
+def crossing_seconds() -> tuple[float, float]:
+    """Warm wall time of one full crossing of configs/bridge_crossing.yaml (60 km/h, 1693.8 m,
+    about 102 s at dt = 1 ms, 50 modes) on one core; and the mean iterations per step."""
+    from crosswind_cli.config.loading import load_case
+    from crosswind_cli.vehicle.simulate import simulate
+
+    case, _ = load_case(ROOT / "configs" / "bridge_crossing.yaml")
+    simulate(case, base_dir=ROOT / "configs")  # modes, field, road and kernels warm
+    t0 = time.perf_counter()
+    r = simulate(case, base_dir=ROOT / "configs")
+    return time.perf_counter() - t0, float(r.iterations.mean())
+
+
 def timed(cmd: list[str], env: dict | None = None) -> float:
     t0 = time.perf_counter()
     subprocess.run(cmd, check=True, cwd=ROOT, env=env, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
@@ -214,6 +228,15 @@ def main() -> None:
     else:
         print(f"OpenSeesPy transient analysis of the exported model (Newmark, UmfPack): {ops_ms:.2f} ms per step "
               f"(100 s at dt = 1 ms would take about {ops_ms * 100:.0f} s)")
+    sec, its = crossing_seconds()
+    print(f"one full crossing at 60 km/h (configs/bridge_crossing.yaml, 101.6 s at dt = 1 ms, 50 modes, "
+          f"{its:.2f} iterations per step), warm, one core: {sec:.2f} s")
+    with tempfile.TemporaryDirectory() as out:
+        cmd = CW + ["sweep", "configs/comfort_bridge.yaml", "-o", str(Path(out) / "cb.h5"), "--no-progress"]
+        timed(cmd)  # warm the numba cache
+        fig636 = timed(cmd)
+    print(f"`cw sweep configs/comfort_bridge.yaml` (Figure 6.36 on the bridge, 9 crossings, all cores), warm: "
+          f"{fig636:.1f} s")
     print(f"wind field, 2.4 km at 5 m (481 points) x 150 s at 0.05 s, u and w: {wind_field_seconds():.1f} s")
     with tempfile.TemporaryDirectory() as out:
         cmd = CW + ["sweep", "configs/comfort_ground.yaml", "-o", str(Path(out) / "c.h5"), "--no-progress"]

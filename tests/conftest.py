@@ -15,6 +15,22 @@ STUDIES = ROOT / "studies"
 os.environ.setdefault("NUMBA_CACHE_DIR", str(ROOT / ".venv" / "numba-cache"))
 
 
+def interpreted_and_jitted(code: str, timeout: float = 600.0) -> list:
+    """Run a Python snippet that prints JSON once with NUMBA_DISABLE_JIT=1 and once jitted;
+    returns the two decoded outputs (interpreted first)."""
+    import json
+    import subprocess
+    import sys
+
+    results = []
+    for disable in ("1", "0"):
+        env = dict(os.environ, NUMBA_DISABLE_JIT=disable)
+        proc = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, env=env, timeout=timeout)
+        assert proc.returncode == 0, proc.stderr
+        results.append(json.loads(proc.stdout))
+    return results
+
+
 @pytest.fixture
 def case_factory():
     """Build a validated CaseConfig from nested overrides of the defaults."""

@@ -1,7 +1,9 @@
 """``cw``: the command-line interface (Typer). Thin: parse, call the library, print.
 
 Bad input of any kind exits with code 2 and a one-line-per-problem message naming the
-file, the key path and the problem, before any output file is created.
+file, the key path and the problem, before any output file is created. A valid run that
+cannot be completed (the vehicle-bridge iteration not converging) exits with code 3, also
+without output.
 """
 
 from __future__ import annotations
@@ -15,7 +17,7 @@ from typing import Annotated
 import typer
 
 from .. import __version__
-from ..config.loading import ConfigError
+from ..config.loading import ConfigError, SimulationError
 
 app = typer.Typer(
     name="cw",
@@ -44,7 +46,8 @@ def _fail(message: str, code: int = 2) -> None:
 
 
 def user_errors(func):
-    """Turn bad-input exceptions into exit code 2 with a short message, no traceback."""
+    """Turn bad-input exceptions into exit code 2 (a failed run into 3) with a short message,
+    no traceback."""
 
     @functools.wraps(func)
     def wrapper(*args, **kwargs):
@@ -52,6 +55,8 @@ def user_errors(func):
             return func(*args, **kwargs)
         except ConfigError as exc:
             _fail(str(exc))
+        except SimulationError as exc:
+            _fail(f"the run failed: {exc}", 3)
         except KeyboardInterrupt:
             typer.echo("interrupted", err=True)
             raise typer.Exit(130) from None

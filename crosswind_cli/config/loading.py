@@ -23,6 +23,11 @@ class ConfigError(Exception):
     """Bad user input (config file, override, sweep key). The CLI exits with code 2."""
 
 
+class SimulationError(RuntimeError):
+    """A valid run that could not be completed (e.g. the vehicle-bridge iteration did not
+    converge). The CLI exits with code 3 and writes no output."""
+
+
 def _format_loc(loc: Sequence[Any]) -> str:
     parts: list[str] = []
     for item in loc:

@@ -14,7 +14,7 @@ import numpy as np
 
 from ..aerodynamics.deck_influence import influence_table, vehicle_wind_angle
 from ..bridge.buffeting import BridgeRun, deck_wind_loads, modal_loads, modal_system, modes_for
-from ..config.loading import ConfigError
+from ..config.loading import ConfigError, SimulationError
 from ..config.models import CaseConfig
 from ..vehicle import layout as L
 from ..vehicle.simulate import RunResult, prepare, run_result
@@ -24,7 +24,7 @@ BETA, GAMMA = 0.25, 0.5
 """Newmark's average acceleration, as for the bridge alone."""
 
 
-class CouplingError(RuntimeError):
+class CouplingError(SimulationError):
     """A step of the vehicle-bridge iteration did not converge."""
 
 
@@ -52,8 +52,14 @@ def _check(case: CaseConfig, reach: float) -> None:
         )
 
 
-def simulate_crossing(case: CaseConfig, seed: int, base_dir=None) -> RunResult:
-    """The vehicle of ``case`` crossing its bridge (thesis 6.7); see the module docstring."""
+def simulate_crossing(case: CaseConfig, seed: int, base_dir=None, vehicle_acts_on_deck: bool = True) -> RunResult:
+    """The vehicle of ``case`` crossing its bridge (thesis 6.7); see the module docstring.
+
+    ``vehicle_acts_on_deck=False`` keeps everything but the vehicle's action on the bridge
+    (its tyre forces, its influence on the deck's coefficients, the deck under its tyres):
+    the same bridge under the same wind with the same numerics, to isolate what the
+    vehicle does to the bridge.
+    """
     br = case.bridge
     cr = br.crossing
     vp = case.vehicle.parameters
@@ -99,7 +105,7 @@ def simulate_crossing(case: CaseConfig, seed: int, base_dir=None) -> RunResult:
     mid = int(np.argmin(np.abs(deck_x - 0.5 * length)))
     phi_mid = np.ascontiguousarray(shapes[mid, 1:4, :])
     deck_geom = np.zeros(L.N_DECK_GEOM)
-    deck_geom[L.D_ON] = 1.0
+    deck_geom[L.D_ON] = 1.0 if vehicle_acts_on_deck else 0.0
     deck_geom[L.D_X0] = cr.approach_length
     deck_geom[L.D_LANE_Y] = lane_y(case)
     deck_geom[L.D_SURFACE_DZ] = cr.surface_height
@@ -110,7 +116,7 @@ def simulate_crossing(case: CaseConfig, seed: int, base_dir=None) -> RunResult:
         s0, p, road_z, road_geom, wind.field_u, wind.field_w, wind.field_geom, deck_geom,
         deck_x, phi, np.ascontiguousarray(system.Me), np.ascontiguousarray(system.Ce), lu, piv, system.E, al, be,
         q0, v0, a0, f_wind, np.ascontiguousarray(loads.nodal), float(t_w[0]), wind_dt,
-        np.ascontiguousarray(r_seg), seg_len, j_min, 1.0 if cr.deck_influence else 0.0,
+        np.ascontiguousarray(r_seg), seg_len, j_min, 1.0 if cr.deck_influence and vehicle_acts_on_deck else 0.0,
         phi_mid, reach, n_steps, dt, BETA, GAMMA, cr.tolerance, cr.max_iterations)
     if failed >= 0:
         raise CouplingError(

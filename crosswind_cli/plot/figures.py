@@ -582,6 +582,8 @@ def _draw_run(ctx: _Context) -> None:
 
     if comfort is not None and "spectrum_f" in comfort:
         _draw_run_comfort(ctx, comfort, _case_summary(cfg), comfort_note)
+    if "bridge" in ctx.data.groups:
+        _draw_bridge_run(ctx)
 
 
 def _draw_run_comfort(ctx: _Context, c: _Group, summary: str, window_note: str) -> None:
@@ -1491,20 +1493,32 @@ def _draw_modes(ctx: _Context) -> None:
 
 
 def _draw_bridge_run(ctx: _Context) -> None:
-    """Midspan responses of the bridge alone under wind, and their spectra."""
+    """Midspan responses of the bridge (alone under wind, or as a vehicle crosses), and their
+    spectra."""
     g = ctx.data.groups["bridge"]
     t = g["t"]
+    history = ctx.data.groups.get("history")
+    on_deck = None
+    if history is not None and "vehicle_on_deck" in history:
+        on = np.asarray(history["vehicle_on_deck"], dtype=bool)
+        if on.any():
+            on_deck = (float(history["t"][on][0]), float(history["t"][on][-1]))
+    what = "as the vehicle crosses" if on_deck else "of the bridge alone under wind"
     names = (("midspan_lateral", "lateral displacement", "m"), ("midspan_vertical", "vertical displacement", "m"),
              ("midspan_torsion", "torsion", "rad"))
     fig, axes = ctx.figure(3, 1, size=(10, 8), sharex=True)
     for ax, (name, label, unit) in zip(axes, names, strict=True):
         ax.plot(t, g[name], lw=0.7)
+        if on_deck:
+            ax.axvspan(*on_deck, color="0.9", zorder=0, label="vehicle on the deck")
         ax.set_ylabel(_label(label, unit))
         rms = g.attrs.get(f"rms_{name}")
         if rms is not None:
             ax.set_title(f"r.m.s. {rms:.3g} {unit}", fontsize=9)
     axes[-1].set_xlabel(_label("time", "s"))
-    ctx.save(fig, "bridge_midspan.png", "Midspan responses of the bridge alone under wind", "")
+    if on_deck:
+        _legend(axes[0], loc="upper right", fontsize=8)
+    ctx.save(fig, "bridge_midspan.png", f"Midspan responses {what}", "")
     modes = ctx.data.groups.get("modes")
     fig, axes = ctx.figure(3, 1, size=(10, 8), sharex=True)
     f = g["spectrum_f"]

@@ -663,3 +663,7 @@ def bridge_modal_convergence(case, raw, thesis, base_dir, jobs) -> StudyResult:
     res.tables.append(("The full system", markdown_table(["DOFs", "time steps", "full Newmark run [s]"],
                                                           [[int(K.shape[0]), n_steps, t_full]])))
     return res
+
+
+# the chapter 6 analyses register themselves on import
+from . import crossing_analyses  # noqa: E402,F401

@@ -53,10 +53,22 @@ def config_summary(case: CaseConfig) -> str:
     road_text = road.kind if road.kind == "smooth" else f"ISO 8608 Class {road.roughness_class} {road.kind}"
     driver = (f"driver ({d.lambda1:g}, {d.lambda2:g}) with reaction time {d.reaction_time:g} s, steering ratio {d.steering_ratio:g}"
               if d.enabled else "no driver")
-    return (f"- vehicle `{v.source}` at {v.speed * 3.6:.4g} km/h; aerodynamic set `{case.aerodynamics.vehicle.name}`\n"
-            f"- road: {road_text}; wind from the {w.from_side}, mean {w.mean_speed:g} m/s, {gust}\n"
+    text = (f"- vehicle `{v.source}` at {v.speed * 3.6:.4g} km/h; aerodynamic set `{case.aerodynamics.vehicle.name}`\n"
+            f"- road: {road_text}; wind from the {w.from_side}, mean {w.mean_speed:g} m/s, {gust}"
+            f"{', turbulent' if w.turbulence is not None else ''}\n"
             f"- {driver}\n"
             f"- RK4 step {case.simulation.time_step:g} s, seed {case.seed} ({case.seed_mode})")
+    if case.bridge is not None:
+        b = case.bridge
+        c = b.crossing
+        on_deck = case.aerodynamics.vehicle_on_deck.name if c.vehicle_coefficients == "deck" else \
+            case.aerodynamics.vehicle.name
+        text += (f"\n- bridge `{b.model.kind}`, {b.n_modes} modes, damping {b.damping.ratio_i:g}/{b.damping.ratio_j:g} on "
+                 f"modes {b.damping.mode_i}/{b.damping.mode_j}, Newmark step {b.time_step:g} s; the lane "
+                 f"{c.lane_offset:g} m {c.lane_side} of the axis, {c.approach_length:g} m of approach; on the deck "
+                 f"the vehicle's set `{on_deck}`, the deck's coefficients "
+                 f"{'with the influence factors' if c.deck_influence else 'of the pure deck'}")
+    return text
 
 
 def run_study(path: Path | str, jobs: int | None = None, note_path: Path | str | None = None) -> Path:
@@ -69,7 +81,7 @@ def run_study(path: Path | str, jobs: int | None = None, note_path: Path | str |
     text = resolved_yaml(case)
     provenance = (f"cw {__version__}, config_sha256 `{config_sha256(text)}`, run time {elapsed:.1f} s on "
                   f"{platform.machine()} ({platform.python_implementation()} {platform.python_version()}).")
-    note = render_note(study, result, config_summary(case), provenance)
+    note = render_note(study, result, study.get("setup") or config_summary(case), provenance)
     out = Path(note_path) if note_path else path.with_suffix(".md")
     write_text_atomic(out, note)
     return out

@@ -16,90 +16,29 @@ import math
 
 import numpy as np
 import pytest
-import yaml
-from scipy.integrate import solve_ivp
 
-from crosswind_cli.bridge.modes import bridge_modes
-from crosswind_cli.config.bridge import BridgeConfig
 from crosswind_cli.coupling.kernel import shape_values
-from crosswind_cli.coupling.sprung_mass import GRAVITY, cross_sprung_mass
+from crosswind_cli.coupling.sprung_mass import GRAVITY
+from crosswind_cli.coupling.verification import (
+    Beam,
+    moving_force_midspan,
+    simply_supported_beam_file,
+    sprung_mass_monolithic,
+    sprung_mass_partitioned,
+    vertical_modes,
+)
 from crosswind_cli.vehicle.kernel import deck_surface
 
-L_BEAM = 25.0
-E_MOD = 2.87e9
-I_VERT = 2.9
-M_BAR = 2303.0
+BEAM = Beam()
+L_BEAM, M_BAR = BEAM.length, BEAM.mass_per_length
 
 
-def beam_file(tmp_path, length=L_BEAM, n_el=50, E=E_MOD, Iy=I_VERT, rho_A=M_BAR, name="beam.yaml"):
-    """A simply supported spine beam along X (pinned-roller, torsion held at both ends)."""
-    x = np.linspace(0.0, length, n_el + 1)
-    doc = {
-        "deck_width": 10.0,
-        "nodes": [[float(v), 0.0, 10.0] for v in x],
-        "beam_sections": [{"E": E, "G": E / 2.6, "A": 1.0, "Iy": Iy, "Iz": 40.0 * Iy, "J": 5.0 * Iy,
-                           "rho_A": rho_A, "rho_J": rho_A * 4.0}],
-        "beams": [[k, k + 1, 0, 0.0, 1.0, 0.0] for k in range(n_el)],
-        "supports": [[0, 1, 1, 1, 1, 0, 0], [n_el, 0, 1, 1, 1, 0, 0]],
-        "deck_nodes": list(range(n_el + 1)),
-    }
-    path = tmp_path / name
-    path.write_text(yaml.safe_dump(doc))
-    return path
-
-
-def vertical_modes(path, n_vertical):
-    cfg = BridgeConfig.model_validate({"model": {"kind": "fe_file", "path": str(path)}, "n_modes": 20,
-                                       "damping": {"ratio_i": 0.0, "ratio_j": 0.0}})
-    modes = bridge_modes(cfg)
-    keep = [k for k, t in enumerate(modes.types) if t == "vertical"][:n_vertical]
-    shapes = np.moveaxis(modes.deck_shapes(), 0, 2)[:, [1, 2, 3, 4], :][:, :, keep]
-    return modes.deck_x - modes.deck_x[0], np.ascontiguousarray(shapes), 2 * np.pi * modes.frequencies_hz[keep]
-
-
-def partitioned(path, n_vertical, mass, k, c, speed, dt, tol=1e-10):
-    x, phi, omega = vertical_modes(path, n_vertical)
-    n = len(omega)
-    Me, Ce, Ke = np.eye(n), np.zeros((n, n)), np.diag(omega**2)
-    import scipy.linalg
-
-    keff = Ke + Me / (0.25 * dt * dt)
-    lu, piv = scipy.linalg.lu_factor(keff)
-    n_steps = int(round(x[-1] / speed / dt))
-    q, veh, its, failed = cross_sprung_mass(x, phi, Me, Ce, lu, piv.astype(np.int64), mass, k, c, speed, 0.0,
-                                            n_steps, dt, tol, 50)
-    assert failed == -1
-    mid = int(np.argmin(np.abs(x - 0.5 * x[-1])))
-    return np.arange(n_steps + 1) * dt, q @ phi[mid, 1, :], veh, its
-
-
-def monolithic(n_vertical, mass, k, c, speed, t_end):
-    """The same system on the exact modes sqrt(2 / (m L)) sin(r pi x / L), one ODE."""
-    r = np.arange(1, n_vertical + 1)
-    omega = (r * np.pi / L_BEAM) ** 2 * math.sqrt(E_MOD * I_VERT / M_BAR)
-    amp = math.sqrt(2.0 / (M_BAR * L_BEAM))
-
-    def rhs(t, y):
-        q, qd, z, zd = y[:n_vertical], y[n_vertical:2 * n_vertical], y[-2], y[-1]
-        xv = speed * t
-        ph = amp * np.sin(r * np.pi * xv / L_BEAM)
-        dph = amp * r * np.pi / L_BEAM * np.cos(r * np.pi * xv / L_BEAM)
-        w = ph @ q
-        wd = ph @ qd + speed * (dph @ q)
-        f = k * (w - z) + c * (wd - zd)
-        qdd = -omega**2 * q - (mass * GRAVITY + f) * ph
-        return np.concatenate([qd, qdd, [zd, f / mass]])
-
-    t = np.linspace(0.0, t_end, 2001)
-    sol = solve_ivp(rhs, (0.0, t_end), np.zeros(2 * n_vertical + 2), t_eval=t, method="DOP853", rtol=1e-10,
-                    atol=1e-14)
-    mid = amp * np.sin(r * np.pi / 2.0)
-    acc = np.array([rhs(tt, yy)[-1] for tt, yy in zip(sol.t, sol.y.T, strict=True)])
-    return sol.t, mid @ sol.y[:n_vertical], sol.y[-2], acc
+def beam_file(tmp_path, **kw):
+    return simply_supported_beam_file(tmp_path, **kw)
 
 
 def test_shape_values_are_work_consistent_with_deck_surface(tmp_path):
-    x, phi, _ = vertical_modes(beam_file(tmp_path, n_el=10), 3)
+    x, phi, _ = vertical_modes(beam_file(tmp_path, n_elements=10), 3)
     from crosswind_cli.coupling.kernel import deck_window
 
     rng = np.random.default_rng(3)
@@ -127,8 +66,8 @@ def test_sprung_mass_matches_the_monolithic_solution(tmp_path, damping):
     0.1 % (deflection) and 0.2 % (mass displacement) of their peaks (seen: about 3e-5)."""
     speed = 100.0 / 3.6
     args = (5750.0, 1595e3, damping, speed)
-    t_p, w_p, veh, its = partitioned(beam_file(tmp_path), 3, *args, dt=2e-4)
-    t_m, w_m, z_m, acc_m = monolithic(3, *args, t_end=t_p[-1])
+    t_p, w_p, veh, its = sprung_mass_partitioned(beam_file(tmp_path), 3, *args, dt=2e-4)
+    t_m, w_m, z_m, acc_m = sprung_mass_monolithic(BEAM, 3, *args, t_end=t_p[-1])
     assert np.max(np.abs(w_p)) == pytest.approx(np.max(np.abs(w_m)), rel=1e-3)
     assert np.max(np.abs(veh[:, 2])) == pytest.approx(np.max(np.abs(acc_m)), rel=2e-3)
     w_on = np.interp(t_m, t_p, w_p)
@@ -142,15 +81,8 @@ def test_moving_force_limit_matches_fryba(tmp_path):
     """A soft suspension carries a constant force m_v g: Fryba's series for the midspan."""
     speed = 100.0 / 3.6
     mass = 5750.0
-    t_p, w_p, _, _ = partitioned(beam_file(tmp_path), 5, mass, 50.0, 0.0, speed, dt=2e-4)
-    P = mass * GRAVITY
-    EI = E_MOD * I_VERT
-    w_ref = np.zeros_like(t_p)
-    for r in (1, 3, 5):  # even modes vanish at midspan
-        om = (r * np.pi / L_BEAM) ** 2 * math.sqrt(EI / M_BAR)
-        S = r * np.pi * speed / (L_BEAM * om)
-        w_ref += (-2 * P * L_BEAM**3 / (np.pi**4 * EI * r**4) / (1 - S**2)
-                  * (np.sin(r * np.pi * speed * t_p / L_BEAM) - S * np.sin(om * t_p)) * np.sin(r * np.pi / 2))
+    t_p, w_p, _, _ = sprung_mass_partitioned(beam_file(tmp_path), 5, mass, 50.0, 0.0, speed, dt=2e-4)
+    w_ref = moving_force_midspan(BEAM, mass * GRAVITY, speed, t_p)
     assert np.max(np.abs(w_p)) == pytest.approx(np.max(np.abs(w_ref)), rel=0.01)
     assert np.max(np.abs(w_p - w_ref)) < 0.015 * np.max(np.abs(w_ref))
 
@@ -158,7 +90,7 @@ def test_moving_force_limit_matches_fryba(tmp_path):
 def lorry_on_beam(tmp_path, **crossing):
     from crosswind_cli.config.models import CaseConfig
 
-    path = beam_file(tmp_path, length=40.0, n_el=20, E=2.06e11, Iy=0.5, rho_A=1.0e4, name="beam40.yaml")
+    path = beam_file(tmp_path, beam=Beam(40.0, 2.06e11, 0.5, 1.0e4), n_elements=20, name="beam40.yaml")
     return CaseConfig.model_validate({
         "vehicle": {"speed": 2.0},
         "wind": {"mean_speed": 0.0, "gust": None},
@@ -207,3 +139,29 @@ def test_iteration_tolerance_and_loud_failure(tmp_path):
     assert np.max(np.abs(tight.bridge.midspan_vertical - loose.bridge.midspan_vertical)) < 1e-3 * scale
     with pytest.raises(CouplingError, match="did not converge at t = .*max_iterations = 1"):
         simulate(lorry_on_beam(tmp_path, tolerance=1e-15, max_iterations=1))
+
+
+def test_coupled_kernel_interpreted_equals_jitted(tmp_path):
+    """The crossing kernel with NUMBA_DISABLE_JIT=1 (coverage and tracebacks reach its body)
+    gives the jitted result: a lorry onto a 20 m beam under a steady wind with self-excited
+    loads."""
+    from tests.conftest import interpreted_and_jitted
+
+    path = beam_file(tmp_path, beam=Beam(20.0, 2.06e11, 0.3, 8.0e3), n_elements=10, name="beam20.yaml")
+    code = f"""
+import json, sys
+from crosswind_cli.config.models import CaseConfig
+from crosswind_cli.vehicle.simulate import simulate
+case = CaseConfig.model_validate({{"vehicle": {{"speed": 20.0}}, "wind": {{"mean_speed": 8.0, "gust": None}},
+    "road": {{"kind": "plane", "length": 128.0, "width": 3.0}}, "assessment": {{"window": "all"}},
+    "simulation": {{"time_step": 0.002, "duration": 1.0}},
+    "bridge": {{"model": {{"kind": "fe_file", "path": {str(path)!r}}}, "n_modes": 6, "time_step": 0.002,
+               "crossing": {{"approach_length": 11.0, "lane_offset": 1.0, "tolerance": 1e-10}}}}}})
+r = simulate(case)
+json.dump({{"out": r.out.tolist(), "mid": r.bridge.midspan_vertical.tolist(), "it": r.iterations.tolist()}}, sys.stdout)
+"""
+    interpreted, jitted = interpreted_and_jitted(code)
+    assert max(jitted["it"]) >= 2
+    np.testing.assert_allclose(np.array(interpreted["out"]), np.array(jitted["out"]), rtol=1e-9, atol=1e-9)
+    np.testing.assert_allclose(interpreted["mid"], jitted["mid"], rtol=1e-9, atol=1e-14)
+    assert min(jitted["mid"]) < -1e-5  # the lorry is on the beam by the end

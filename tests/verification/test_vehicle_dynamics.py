@@ -3,16 +3,12 @@ mirror symmetry, RK4's fourth-order convergence, and the interpreted kernel."""
 
 from __future__ import annotations
 
-import json
-import os
-import subprocess
-import sys
-
 import numpy as np
 import pytest
 
 from crosswind_cli.config.models import CaseConfig
 from crosswind_cli.vehicle.simulate import simulate
+from tests.conftest import interpreted_and_jitted
 
 
 @pytest.mark.parametrize("speed, driver", [("100 km/h", False), ("100 km/h", True), ("60 km/h", True)])
@@ -113,11 +109,6 @@ s0 = s0.copy(); s0[3] = 0.01; s0[6] = 0.05
 out, s = integrate_vehicle(s0, p, rz, rg, wind.field_u, wind.field_w, wind.field_geom, 30, 0.002)
 json.dump({"out": out.tolist(), "s": s.tolist()}, sys.stdout)
 """
-    results = []
-    for disable in ("1", "0"):
-        env = dict(os.environ, NUMBA_DISABLE_JIT=disable)
-        proc = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, env=env, timeout=300)
-        assert proc.returncode == 0, proc.stderr
-        results.append(json.loads(proc.stdout))
+    results = interpreted_and_jitted(code, timeout=300)
     np.testing.assert_allclose(np.array(results[0]["out"]), np.array(results[1]["out"]), rtol=1e-10, atol=1e-9)
     np.testing.assert_allclose(results[0]["s"], results[1]["s"], rtol=1e-10, atol=1e-12)

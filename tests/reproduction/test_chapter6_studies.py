@@ -1,0 +1,49 @@
+"""Reproduction of the thesis's chapter 6 (the RVBW studies in studies/), with per-quantity
+tolerances. Findings the study notes report as NOT reproduced are not asserted here."""
+
+from __future__ import annotations
+
+import pytest
+
+from crosswind_cli.study.runner import study_result
+from tests.conftest import STUDIES
+from tests.reproduction.test_chapter4_studies import _comparison, _finding
+
+
+def test_vbi_verification():
+    r = study_result(STUDIES / "vbi_verification.yaml")
+    for f in r.findings:
+        assert f.holds, (f.statement, f.evidence)
+
+
+def test_crossing_kinematics_and_midspan_responses():
+    r = study_result(STUDIES / "crossing_responses.yaml")
+    # thesis 6.8: on the deck at 16.668 s, midspan at 57.947 s, off at 99.227 s (within 2 time steps + 0.1 %)
+    for start, value in (("the cg enters the deck", 16.668), ("the cg passes midspan", 57.947),
+                         ("the cg leaves the deck", 99.227)):
+        assert _comparison(r, start).cw == pytest.approx(value, rel=1e-3)
+    for start in ("the midspan lateral responds", "the midspan vertical responds", "the midspan torsion responds",
+                  "the vehicle-induced vertical displacement", "the influence factors increase the torsion",
+                  "all midspan displacements stay small"):
+        f = _finding(r, start)
+        assert f.holds, f.evidence
+    # dominant frequencies within 5 % of the thesis's 0.196, 0.243, 1.024 Hz
+    assert r.summary["peaks"]["lateral"] == pytest.approx(0.196, rel=0.05)
+    assert r.summary["peaks"]["vertical"] == pytest.approx(0.243, rel=0.05)
+    assert r.summary["peaks"]["torsion"] == pytest.approx(1.024, rel=0.05)
+
+
+def test_coefficient_combinations():
+    r = study_result(STUDIES / "coefficient_combinations.yaml")
+    for f in r.findings:
+        assert f.holds, (f.statement, f.evidence)
+
+
+def test_comfort_on_the_bridge_against_the_ground():
+    r = study_result(STUDIES / "comfort_bridge_ground.yaml", jobs=2)
+    f = _finding(r, "the ride comfort differs only slightly between bridge and ground")
+    assert f.holds, f.evidence
+    # comfort worsens from 20 to 60 km/h on both (the part of Figure 6.36's rise cw reproduces)
+    for where in ("bridge", "ground"):
+        a_v = r.summary[where]["a_v"]
+        assert a_v[4] > 1.5 * a_v[0]
