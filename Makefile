@@ -31,7 +31,7 @@ sysdeps:
 	fi
 
 demo: $(STAMP)
-	$(CW) sweep configs/ground.yaml -o results/ground.h5
+	$(CW) sweep configs/tower.yaml -o results/tower.h5
 
 test: $(TSTAMP) sysdeps
 	$(PY) -m pytest -q

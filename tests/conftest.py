@@ -11,8 +11,20 @@ ROOT = Path(__file__).resolve().parents[1]
 CONFIGS = ROOT / "configs"
 STUDIES = ROOT / "studies"
 
-# keep the numba cache inside the tree (shared by test workers)
-os.environ.setdefault("NUMBA_CACHE_DIR", str(ROOT / ".venv" / "numba-cache"))
+def _source_digest() -> str:
+    """Digest of the package's Python sources: numba's cache checks only the timestamp of a
+    kernel's own file, not the constants it imports (crosswind_cli.vehicle.layout), so the
+    tests keep one cache per state of the sources."""
+    import hashlib
+
+    h = hashlib.sha256()
+    for path in sorted((ROOT / "crosswind_cli").rglob("*.py")):
+        h.update(path.read_bytes())
+    return h.hexdigest()[:16]
+
+
+# keep the numba cache inside the tree (shared by test workers), one per source state
+os.environ.setdefault("NUMBA_CACHE_DIR", str(ROOT / ".venv" / "numba-cache" / _source_digest()))
 
 
 def interpreted_and_jitted(code: str, timeout: float = 600.0) -> list:

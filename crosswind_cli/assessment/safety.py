@@ -68,6 +68,8 @@ class SafetyMetrics:
     time_wheel_unloading: float
     time_course_deviation: float
     time_rotation: float
+    max_wind_in_window: float = math.nan  # [m/s] largest |lateral wind| at the vehicle in the window
+    accident_wind_speed: float = math.nan  # [m/s] the same up to the first overturning or course deviation
 
     def as_dict(self) -> dict[str, float | bool]:
         return asdict(self)
@@ -93,6 +95,8 @@ METRIC_UNITS = {
     "time_wheel_unloading": "s",
     "time_course_deviation": "s",
     "time_rotation": "s",
+    "max_wind_in_window": "m/s",
+    "accident_wind_speed": "m/s",
 }
 
 
@@ -108,6 +112,8 @@ def assess_safety(
     wheel_fz: np.ndarray,
     window: tuple[float, float],
     thresholds: Thresholds,
+    mask: np.ndarray | None = None,
+    wind: np.ndarray | None = None,
 ) -> SafetyMetrics:
     """Evaluate the criteria of thesis 4.6.1 within ``window``.
 
@@ -125,8 +131,19 @@ def assess_safety(
         Assessment window [s], both ends included.
     thresholds : Thresholds
         Criteria thresholds.
+    mask : ndarray (n,) of bool, optional
+        The samples to assess instead of ``window`` (e.g. the cg near a tower, thesis 8.5).
+    wind : ndarray (n,), optional
+        Lateral wind at the vehicle [m/s]: gives the largest |wind| in the window and, when
+        the vehicle overturns or deviates there, up to that moment (the thesis's accident
+        or critical gust wind speed, 8.5).
     """
-    sel = (t >= window[0] - 1e-12) & (t <= window[1] + 1e-12)
+    if mask is not None:
+        sel = np.asarray(mask, dtype=bool)
+        if not sel.any():
+            raise ValueError("the assessment window holds no time step (the vehicle never reaches a tower's window)")
+    else:
+        sel = (t >= window[0] - 1e-12) & (t <= window[1] + 1e-12)
     if not sel.any():
         raise ValueError(f"assessment window {window} holds no time step")
     tw = t[sel]
@@ -141,6 +158,13 @@ def assess_safety(
     unload = min_fz <= thr.wheel_load
     course = lat > thr.lateral_deviation
     rot = ayaw > thr.yaw
+    max_wind = accident_wind = math.nan
+    if wind is not None:
+        w = np.abs(np.asarray(wind, dtype=float)[sel])
+        max_wind = float(w.max())
+        first = np.flatnonzero(over | course)
+        if first.size:
+            accident_wind = float(w[: first[0] + 1].max())
     return SafetyMetrics(
         max_abs_ltr_v=float(np.abs(ltr_v).max()),
         max_abs_ltr_f=float(np.abs(ltr_f).max()),
@@ -158,4 +182,6 @@ def assess_safety(
         time_wheel_unloading=_first_time(tw, unload),
         time_course_deviation=_first_time(tw, course),
         time_rotation=_first_time(tw, rot),
+        max_wind_in_window=max_wind,
+        accident_wind_speed=accident_wind,
     )

@@ -32,6 +32,8 @@ app.add_typer(config_app, name="config")
 app.add_typer(study_app, name="study")
 bridge_app = typer.Typer(help="The long-span bridge.", no_args_is_help=True)
 app.add_typer(bridge_app, name="bridge")
+aero_app = typer.Typer(help="Aerodynamic coefficient data.", no_args_is_help=True)
+app.add_typer(aero_app, name="aero")
 
 SetOption = Annotated[
     list[str] | None,
@@ -412,6 +414,56 @@ def study_run(
 def version() -> None:
     """Print the version."""
     typer.echo(__version__)
+
+
+@aero_app.command("fit")
+@user_errors
+def aero_fit(
+    table: Annotated[Path, typer.Argument(help="CSV table of coefficients (docs/presets.md).", show_default=False)],
+    output: Annotated[Path, typer.Option("-o", "--output", help="Fitted file (YAML).")] = Path("coefficients.yaml"),
+    model: Annotated[str, typer.Option("--model", help="cubic (C_i against yaw, 4.43) or gaussian (shielding "
+                                       "ratios against position, 8.8).")] = "cubic",
+    peaks: Annotated[int, typer.Option("--peaks", help="Gaussian peaks per component (gaussian model).")] = 3,
+    ratios: Annotated[bool, typer.Option("--ratios/--coefficients", help="The gaussian table holds shielding "
+                                         "ratios already (else coefficients, normalised by the end values).")] = False,
+    plot: Annotated[bool, typer.Option("--plot", help="Also draw fit against data next to the output (PNG).")] = False,
+) -> None:
+    """Fit a coefficient set (cubic in yaw) or a tower shielding set (Gaussian multi-peak) to a table."""
+    import yaml
+
+    from ..aerodynamics.fitting import TableError, fit_cubic_table, fit_gaussian_table, plot_fit
+    from ..config.models import CoefficientSet
+    from ..config.towers import ShieldingSet
+    from ..results.textfiles import write_text_atomic
+
+    if model not in ("cubic", "gaussian"):
+        raise ConfigError(f"--model: must be cubic or gaussian, got {model!r}")
+    if not table.is_file():
+        raise ConfigError(f"{table}: file not found")
+    _check_output(output)
+    try:
+        result = fit_cubic_table(table) if model == "cubic" else fit_gaussian_table(table, peaks, ratios)
+        schema = CoefficientSet if model == "cubic" else ShieldingSet
+        schema.model_validate(result.document)  # the file must plug into a config as it is
+    except TableError as exc:
+        raise ConfigError(str(exc)) from None
+    except ValueError as exc:
+        raise ConfigError(f"{table}: the fitted set is not valid: {exc}") from None
+    header = (f"# fitted by `cw aero fit {table.name} --model {model}`; r.m.s. and largest residual per component:\n"
+              + "".join(f"#   {name}: {rms:.4g}, {mx:.4g}\n" for name, rms, mx in result.residuals))
+    write_text_atomic(output, header + yaml.safe_dump(result.document, sort_keys=False, default_flow_style=None,
+                                                      width=110))
+    typer.echo(f"wrote {output} ({'coefficient set' if model == 'cubic' else 'tower shielding set'})")
+    typer.echo("component  rms residual  max |residual|")
+    for name, rms, mx in result.residuals:
+        typer.echo(f"{name:<9}  {rms:12.4g}  {mx:14.4g}")
+    if plot:
+        png = output.with_suffix(".png")
+        try:
+            plot_fit(result, png, f"{table.name}: {model} fit")
+        except ImportError:
+            raise ConfigError("--plot needs matplotlib: pip install 'crosswind_cli[plot]'") from None
+        typer.echo(f"wrote {png}")
 
 
 def main() -> None:

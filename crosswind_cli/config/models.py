@@ -18,6 +18,7 @@ from pydantic import Field, ValidationInfo, field_validator, model_validator
 
 from .base import StrictModel
 from .bridge import BridgeConfig
+from .towers import TowersConfig
 from .units import Speed
 
 # --------------------------------------------------------------------------------------
@@ -345,6 +346,10 @@ class WindConfig(StrictModel):
     onset: float = Field(
         0.0, ge=0, description="Time from which the mean wind and the turbulence act (the thesis: 5.0 s) [s]."
     )
+    ramp_time: float = Field(
+        0.0, ge=0, le=600, description="The mean wind rises linearly from zero at the onset to its full speed over "
+        "this time; 0 for a step [s]."
+    )
     air_density: float = Field(1.225, gt=0.5, le=2.0, description="Air density rho [kg/m^3].")
 
 
@@ -442,9 +447,10 @@ class Thresholds(StrictModel):
 class AssessmentConfig(StrictModel):
     """Where and how the safety criteria are evaluated."""
 
-    window: Literal["gust", "all"] | tuple[float, float] = Field(
+    window: Literal["gust", "all", "towers"] | tuple[float, float] = Field(
         "gust",
-        description="Assessment window: 'gust' (the gust's on-time), 'all' (the whole run) or [start, end] [s].",
+        description="Assessment window: 'gust' (the gust's on-time), 'all' (the whole run), 'towers' (while the cg "
+        "is within towers.window_widths tower widths around a tower, thesis 8.5) or [start, end] [s].",
     )
     thresholds: Thresholds = Field(default_factory=Thresholds, description="Criteria thresholds (units per key).")
 
@@ -522,6 +528,23 @@ Criterion = Literal["overturning", "axle_overturning", "wheel_unloading", "cours
 ALL_CRITERIA: tuple[str, ...] = ("overturning", "axle_overturning", "wheel_unloading", "course_deviation", "rotation")
 
 
+class CriticalComparison(StrictModel):
+    """A second critical sweep of the same outer values on a variant of the config, written
+    beside the first (e.g. the open ground against a tower passage, thesis Figure 8.28)."""
+
+    group: str = Field(
+        "critical_ground", pattern=r"^critical_[a-z0-9_]+$",
+        description="Results group of the comparison, 'critical_<name>'; its points go to '/points_<name>' [-].",
+    )
+    label: str = Field("on the open ground", description="What the comparison is, for tables and plots [-].")
+    set: dict[str, Any] = Field(
+        default_factory=dict, description="Dotted-path overrides that make the comparison's config [-]."
+    )
+    outer_path: str | None = Field(
+        None, description="The comparison's outer parameter, taking the same values; null for the same path [-]."
+    )
+
+
 class CriticalSweep(StrictModel):
     """Accident vehicle speed for each value of an outer parameter (thesis 4.7.2, Figure 4.30)."""
 
@@ -539,6 +562,9 @@ class CriticalSweep(StrictModel):
     )
     criteria: list[Criterion] = Field(
         default_factory=lambda: list(ALL_CRITERIA), min_length=1, description="Criteria searched [-]."
+    )
+    comparison: CriticalComparison | None = Field(
+        None, description="A second critical sweep on a variant of the config (units per key); null for none."
     )
 
 
@@ -570,6 +596,9 @@ class CaseConfig(StrictModel):
     assessment: AssessmentConfig = Field(default_factory=AssessmentConfig, description="Safety assessment.")
     comfort: ComfortConfig = Field(default_factory=ComfortConfig, description="Ride comfort (ISO 2631-1).")
     bridge: BridgeConfig | None = Field(None, description="The long-span bridge (thesis 6.3); null on the ground.")
+    towers: TowersConfig | None = Field(
+        None, description="Bridge towers the vehicle passes and their shielding (thesis 8.4); null for none."
+    )
     sweep: SweepConfig | None = Field(None, description="The study the sweep command runs; tag 'kind'.")
 
     @model_validator(mode="after")
@@ -584,6 +613,11 @@ class CaseConfig(StrictModel):
                 )
         if self.assessment.window == "gust" and self.wind.gust is None:
             raise ValueError("assessment.window is 'gust' but wind.gust is null; give an explicit [start, end] window")
+        if self.assessment.window == "towers" and (self.towers is None or self.vehicle is None):
+            raise ValueError("assessment.window is 'towers' but the config has no towers (or no vehicle)")
+        if self.towers is not None:
+            if self.towers.positions == "pylons" and (self.bridge is None or self.bridge.model.kind != "cable_stayed"):
+                raise ValueError("towers.positions: 'pylons' needs a cable_stayed bridge; give the tower positions [m]")
         start, end = self.window_bounds()
         if start >= self.run_duration():
             raise ValueError(
@@ -615,7 +649,24 @@ class CaseConfig(StrictModel):
             return (gust.start, gust.start + gust.duration)
         if self.assessment.window == "all":
             return (0.0, self.run_duration())
+        if self.assessment.window == "towers":
+            # nominal times (cg at the vehicle speed from X = 0) of the first window's start and
+            # the last one's end; the run itself selects by the cg's position
+            half = 0.5 * self.towers.window_widths * self.towers.width
+            xs = self.tower_positions()
+            v = self.vehicle.speed
+            return (max(0.0, (xs[0] - half) / v), (xs[-1] + half) / v * 1.01)
         return tuple(self.assessment.window)  # type: ignore[return-value]
+
+    def tower_positions(self) -> list[float]:
+        """Tower centres along the road from the start [m]; 'pylons' resolved on the bridge."""
+        if self.towers is None:
+            return []
+        if self.towers.positions != "pylons":
+            return list(self.towers.positions)
+        m = self.bridge.model
+        x0 = self.bridge.crossing.approach_length
+        return [x0 + m.side_span, x0 + m.side_span + m.main_span]
 
     def run_duration(self) -> float:
         """Simulated time before any early stop: distance / speed when a distance is given [s]."""

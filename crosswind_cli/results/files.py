@@ -75,48 +75,64 @@ def write_run(path: Path | str, result: RunResult, config_yaml: str, sha: str) -
 
 
 def write_sweep(path: Path | str, outcome: SweepOutcome, config_yaml: str, sha: str) -> None:
-    """A sweep file: provenance, ``/points`` and, for a critical sweep, ``/critical``."""
+    """A sweep file: provenance, ``/points`` and, for a critical sweep, ``/critical`` (and a
+    comparison's ``/critical_<name>`` with its ``/points_<name>``)."""
     with atomic_h5(path) as f:
         write_provenance(f, outcome.kind, config_yaml, sha)
-        g = f.create_group("points")
-        columns: list[str] = []
-        for k, p in enumerate(outcome.swept_paths):
-            vals = np.array([pt.values[k][1] for pt in outcome.points], dtype=float)
-            write_dataset(g, p, vals, swept_units(p), f"swept config key {p}")
-            columns.append(p)
-            if p in SPEED_PATHS:
-                write_dataset(g, "vehicle_speed_kmh", vals * 3.6, "km/h", "vehicle speed in km/h")
-                columns.append("vehicle_speed_kmh")
-        units = dict(METRIC_UNITS)
-        if outcome.metrics and "a_v" in outcome.metrics[0]:
-            from ..assessment.ride import COMFORT_UNITS
-
-            units.update(COMFORT_UNITS)
-        for name, unit in units.items():
-            vals = np.array([m[name] for m in outcome.metrics], dtype=object if name == "comfort_category" else None)
-            write_dataset(g, name, vals, unit)
-            columns.append(name)
-        write_dataset(g, "seed", np.array([pt.seed for pt in outcome.points], dtype=np.int64), "1", "random seed of the point")
-        write_dataset(g, "point_id", np.array([pt.id for pt in outcome.points], dtype=object), "1", "stable point id")
-        write_dataset(g, "stage", np.array(outcome.stages, dtype=object), "1", "grid or bisection")
-        columns += ["seed", "point_id", "stage"]
-        g.attrs["columns"] = columns
+        write_points_group(f, "points", outcome)
         if outcome.critical is not None:
-            c = outcome.critical
-            cg = f.create_group("critical")
-            cg.attrs["outer_path"] = c["outer_path"]
-            name = "gust_speed" if c["outer_path"] == "wind.gust.speed" else c["outer_path"]
-            write_dataset(cg, name, np.array(c["outer_values"], dtype=float), swept_units(c["outer_path"]))
-            cols = [name]
-            for crit in c["criteria"]:
-                write_dataset(cg, f"accident_vehicle_speed_{crit}", c[f"accident_vehicle_speed_{crit}"], "km/h",
-                              f"lowest vehicle speed at which {crit} occurs (NaN: none in range)")
-                write_dataset(cg, f"status_{crit}", np.array(c[f"status_{crit}"], dtype=object), "1",
-                              "found | at_range_start (fails at the lowest speed) | none_in_range")
-                write_dataset(cg, f"non_monotone_{crit}", c[f"non_monotone_{crit}"].astype(np.int64), "1",
-                              "grid speeds above the first failure that pass")
-                cols += [f"accident_vehicle_speed_{crit}", f"status_{crit}", f"non_monotone_{crit}"]
-            cg.attrs["columns"] = cols
+            write_critical_group(f, "critical", outcome.critical)
+        for group, comp in outcome.extra.get("comparisons", []):
+            suffix = group[len("critical_"):]
+            write_points_group(f, f"points_{suffix}", comp)
+            write_critical_group(f, group, comp.critical)
+
+
+def write_points_group(f, name: str, outcome: SweepOutcome) -> None:
+    """One row per simulated point: the swept values, the metrics, seed, id and stage."""
+    g = f.create_group(name)
+    columns: list[str] = []
+    for k, p in enumerate(outcome.swept_paths):
+        vals = np.array([pt.values[k][1] for pt in outcome.points], dtype=float)
+        write_dataset(g, p, vals, swept_units(p), f"swept config key {p}")
+        columns.append(p)
+        if p in SPEED_PATHS:
+            write_dataset(g, "vehicle_speed_kmh", vals * 3.6, "km/h", "vehicle speed in km/h")
+            columns.append("vehicle_speed_kmh")
+    units = dict(METRIC_UNITS)
+    if outcome.metrics and "a_v" in outcome.metrics[0]:
+        from ..assessment.ride import COMFORT_UNITS
+
+        units.update(COMFORT_UNITS)
+    for name_, unit in units.items():
+        vals = np.array([m[name_] for m in outcome.metrics], dtype=object if name_ == "comfort_category" else None)
+        write_dataset(g, name_, vals, unit)
+        columns.append(name_)
+    write_dataset(g, "seed", np.array([pt.seed for pt in outcome.points], dtype=np.int64), "1", "random seed of the point")
+    write_dataset(g, "point_id", np.array([pt.id for pt in outcome.points], dtype=object), "1", "stable point id")
+    write_dataset(g, "stage", np.array(outcome.stages, dtype=object), "1", "grid or bisection")
+    columns += ["seed", "point_id", "stage"]
+    g.attrs["columns"] = columns
+
+
+def write_critical_group(f, name: str, c: dict) -> None:
+    """The accident vehicle speeds of a critical sweep, one row per outer value."""
+    cg = f.create_group(name)
+    cg.attrs["outer_path"] = c["outer_path"]
+    if "label" in c:
+        cg.attrs["label"] = c["label"]
+    outer = "gust_speed" if c["outer_path"] == "wind.gust.speed" else c["outer_path"]
+    write_dataset(cg, outer, np.array(c["outer_values"], dtype=float), swept_units(c["outer_path"]))
+    cols = [outer]
+    for crit in c["criteria"]:
+        write_dataset(cg, f"accident_vehicle_speed_{crit}", c[f"accident_vehicle_speed_{crit}"], "km/h",
+                      f"lowest vehicle speed at which {crit} occurs (NaN: none in range)")
+        write_dataset(cg, f"status_{crit}", np.array(c[f"status_{crit}"], dtype=object), "1",
+                      "found | at_range_start (fails at the lowest speed) | none_in_range")
+        write_dataset(cg, f"non_monotone_{crit}", c[f"non_monotone_{crit}"].astype(np.int64), "1",
+                      "grid speeds above the first failure that pass")
+        cols += [f"accident_vehicle_speed_{crit}", f"status_{crit}", f"non_monotone_{crit}"]
+    cg.attrs["columns"] = cols
 
 
 def write_wind(path: Path | str, field, config_yaml: str, sha: str, seed: int) -> None:

@@ -71,7 +71,10 @@ def critical_table(critical: dict[str, Any], speed_range: tuple[float, float] | 
 def sweep_table(outcome) -> str:
     """Summary of a finished sweep for the terminal."""
     if outcome.critical is not None:
-        return critical_table(outcome.critical)
+        text = critical_table(outcome.critical)
+        for _group, comp in outcome.extra.get("comparisons", []):
+            text += f"\n\n{comp.critical.get('label', 'comparison')}:\n" + critical_table(comp.critical)
+        return text
     comfort = bool(outcome.metrics) and "a_v" in outcome.metrics[0]
     headers = list(outcome.swept_paths) + ["max|LTR_v|", "max lat [m]", "max|yaw| [rad]", "accidents"]
     if comfort:

@@ -666,4 +666,4 @@ def bridge_modal_convergence(case, raw, thesis, base_dir, jobs) -> StudyResult:
 
 
 # the chapter 6 analyses register themselves on import
-from . import crossing_analyses  # noqa: E402,F401
+from . import crossing_analyses, tower_analyses  # noqa: E402,F401,I001

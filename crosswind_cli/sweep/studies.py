@@ -103,7 +103,13 @@ def plan_sweep(case: CaseConfig, raw: dict[str, Any], where: str, base_dir: Path
         raise ConfigError(f"{where}: sweep: the config has no 'sweep:' section")
     if case.sweep.kind == "grid":
         return plan_grid(case, raw, where, base_dir)
-    return plan_critical(case, raw, where, base_dir)
+    points = plan_critical(case, raw, where, base_dir)
+    comp = case.sweep.comparison
+    if comp is not None:
+        outer_values, _ = critical_axes(case, where)
+        c_raw, c_case = comparison_config(raw, comp, outer_values, where, base_dir)
+        points += plan_critical(c_case, c_raw, f"{where} (sweep.comparison)", base_dir)
+    return points
 
 
 def _speed_key(v: float) -> float:
@@ -216,7 +222,7 @@ def run_critical(
         table[f"accident_vehicle_speed_{crit}"] = np.array(acc)
         table[f"status_{crit}"] = st
         table[f"non_monotone_{crit}"] = np.array(nm)
-    return SweepOutcome(
+    outcome = SweepOutcome(
         kind="critical",
         swept_paths=[outer_path, "vehicle.speed"],
         points=all_points,
@@ -224,6 +230,29 @@ def run_critical(
         stages=stages,
         critical=table,
     )
+    if sweep.comparison is not None:
+        comp = sweep.comparison
+        c_raw, c_case = comparison_config(raw, comp, outer_values, where, base_dir)
+        c_out = run_critical(c_case, c_raw, f"{where} (sweep.comparison)", base_dir, jobs, progress, None, backend)
+        c_out.critical["label"] = comp.label
+        outcome.extra["comparisons"] = [(comp.group, c_out)]
+    return outcome
+
+
+def comparison_config(raw: dict[str, Any], comp, outer_values, where: str, base_dir):
+    """The raw mapping and validated case of a critical sweep's comparison."""
+    import copy
+
+    from ..config.loading import set_dotted, validate_case
+
+    data = copy.deepcopy(raw)
+    sweep = data["sweep"]
+    sweep.pop("comparison", None)
+    for path, value in comp.set.items():
+        set_dotted(data, path, value)
+    sweep = data["sweep"]
+    sweep["outer"] = {"path": comp.outer_path or sweep["outer"]["path"], "values": list(outer_values)}
+    return data, validate_case(data, f"{where} (sweep.comparison)", base_dir)
 
 
 def run_sweep(case, raw, where, base_dir, jobs=None, progress=None, on_total=None, backend="threads") -> SweepOutcome:

@@ -12,7 +12,7 @@ Implements thesis 4.2 to 4.5:
   angle of each wheel's own velocity in its own frame (4.23), front-wheel steer, camber
   from the axle's inclination;
 * quasi-steady aerodynamic loads on the wind relative to the moving, rotating body
-  (4.36 to 4.43);
+  (4.36 to 4.43), multiplied near a bridge tower by the shielding ratios (8.4 to 8.8);
 * the delayed driver (4.52), with the delay exact on the time grid;
 * on a bridge deck (thesis 6.2, 6.6.2): the surface under each tyre is the roughness plus
   the deck's vertical displacement plus the lateral offset times its rotation, interpolated
@@ -34,6 +34,7 @@ import math
 import numpy as np
 from numba import njit
 
+from ..aerodynamics.tower_shielding import tower_shielding
 from ..bridge.shape_functions import hermite_cubic, hermite_cubic_slope
 from ..road.surface import road_height
 from .layout import (
@@ -62,6 +63,7 @@ from .layout import (
     O_ROLL,
     O_SEAT_AY,
     O_SEAT_AZ,
+    O_SR,
     O_STEER,
     O_T,
     O_U_REL,
@@ -75,6 +77,7 @@ from .layout import (
     O_YAW_WIND,
     O_YW,
     O_Z,
+    O_ZVT,
     O_ZW,
     P_AF,
     P_CLZ,
@@ -115,8 +118,10 @@ from .layout import (
     P_SPEED,
     P_STEER_RATIO,
     P_TARGET_Y,
+    P_TOWERS,
     P_WIND_MEAN,
     P_WIND_ONSET,
+    P_WIND_RAMP,
     P_WIND_SIDE,
     P_WIND_VERT,
     P_XW,
@@ -202,6 +207,8 @@ def lateral_wind(t, x, p, wind_u, wind_geom):
     u = 0.0
     if t >= p[P_WIND_ONSET]:
         u = p[P_WIND_MEAN]
+        if p[P_WIND_RAMP] > 0.0 and t < p[P_WIND_ONSET] + p[P_WIND_RAMP]:
+            u *= (t - p[P_WIND_ONSET]) / p[P_WIND_RAMP]
         if p[P_FIELD_ON] > 0.0:
             u += _field(t, x, wind_u, wind_geom)
     if p[P_GUST_ON] <= t < p[P_GUST_OFF]:
@@ -389,6 +396,13 @@ def vehicle_rhs(t, s, steer, p, road_z, road_geom, wind_u, wind_w, wind_geom, de
     cP = _poly(p, cb, C_P, alpha) + _poly(p, db, C_P, alpha) * beta
     cY = _poly(p, cb, C_Y, alpha) - p[cb + 4 * C_Y] + _poly(p, db, C_Y, alpha) * beta
     cR = _poly(p, cb, C_R, alpha) - p[cb + 4 * C_R] + _poly(p, db, C_R, alpha) * beta
+    # passing a tower (8.4, 8.5): C_it = C_i SR_i(alpha_w, z_vt)
+    zvt, sr_s, sr_l, sr_p, sr_y, sr_r = tower_shielding(p, P_TOWERS, X, math.degrees(math.atan2(lat, -uxe)))
+    cS *= sr_s
+    cL *= sr_l
+    cP *= sr_p
+    cY *= sr_y
+    cR *= sr_r
     Fy = q * cS * side
     Fz = q * cL
     Mx = qL * cR * side
@@ -592,6 +606,12 @@ def vehicle_rhs(t, s, steer, p, road_z, road_geom, wind_u, wind_w, wind_geom, de
         rec[O_U_REL] = ure
         rec[O_YAW_WIND] = alpha
         rec[O_ON_DECK] = 1.0 if on_deck else 0.0
+        rec[O_SR + C_S] = sr_s
+        rec[O_SR + C_L] = sr_l
+        rec[O_SR + C_P] = sr_p
+        rec[O_SR + C_Y] = sr_y
+        rec[O_SR + C_R] = sr_r
+        rec[O_ZVT] = zvt
         zc = 0.0
         if on_deck:
             _, zc, _, _, _, _ = deck_surface(deck_wx, deck_win, X - deck_geom[D_X0], Y + deck_geom[D_LANE_Y],

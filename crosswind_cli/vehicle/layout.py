@@ -50,7 +50,9 @@ P_WIND_ONSET = 104              # time from which mean wind and turbulence act [
 P_DECK_COEF = 105               # 5 x 4: the coefficient set used on a bridge deck (6.25, Table 6.4)
 P_DECK_DCOEF = 125              # 5 x 4: its incidence derivatives
 P_DECK_YAW_MIN, P_DECK_YAW_MAX, P_DECK_YAW_SCALE = 145, 146, 147
-N_PARAM = 148
+P_WIND_RAMP = 148               # time over which the mean wind rises from the onset [s]
+P_TOWERS = 149                  # the tower block (aerodynamics.tower_shielding.TOWER_BLOCK entries)
+N_PARAM = P_TOWERS + 216
 
 C_S, C_L, C_P, C_Y, C_R = 0, 1, 2, 3, 4
 
@@ -74,7 +76,9 @@ O_DECK_FY = 35                  # 4 lateral forces of the tyres on the deck, ear
 O_DECK_FZ = 39                  # 4 vertical forces of the tyres on the deck, earth Z [N]
 O_ON_DECK = 43                  # 1.0 when the cg is over the deck
 O_DECK_Z = 44                   # deck vertical displacement under the cg [m]
-N_OUT = 45
+O_SR = 45                       # 5 shielding ratios SR_S, SR_L, SR_P, SR_Y, SR_R applied [-]
+O_ZVT = 50                      # head past the nearest tower's downstream boundary z_vt [m]
+N_OUT = 51
 
 # ---- deck geometry passed to the kernel on a bridge (coupling.crossing) ---------------
 D_ON = 0                        # 1.0 when a deck exists

@@ -91,6 +91,14 @@ def pack_parameters(case: CaseConfig, wind: WindInput) -> np.ndarray:
     p[L.P_GUST_OFF] = wind.gust_off
     p[L.P_FIELD_ON] = 1.0 if wind.has_field else 0.0
     p[L.P_WIND_ONSET] = wind.onset
+    p[L.P_WIND_RAMP] = case.wind.ramp_time
+    if case.towers is not None:
+        from ..aerodynamics.tower_shielding import pack_towers
+
+        tw = case.towers
+        head = tw.head_offset if tw.head_offset is not None else 0.5 * vp.reference_length
+        p[L.P_TOWERS : L.P_TOWERS + L.N_PARAM - L.P_TOWERS] = pack_towers(
+            case.tower_positions(), tw.width, head, tw.shielding, tw.varying_coefficients)
     drv = case.driver
     p[L.P_DRIVER_ON] = 1.0 if drv.enabled else 0.0
     p[L.P_LAMBDA1] = drv.lambda1
@@ -156,14 +164,22 @@ def static_equilibrium(
         s[L.S_VZ] = st * p[L.P_SPEED] / (cf * ct)
         return s
 
-    def residual(x: np.ndarray) -> np.ndarray:
+    def residual(x: np.ndarray, road: np.ndarray = road_z) -> np.ndarray:
         s = state(x)
         # evaluated just before t = 0, so that a gust starting at t = 0 is not yet on
-        vehicle_rhs(-1e-9, s, 0.0, p, road_z, road_geom, wind.field_u, wind.field_w, wind.field_geom, *no_deck(), ds, none)
+        vehicle_rhs(-1e-9, s, 0.0, p, road, road_geom, wind.field_u, wind.field_w, wind.field_geom, *no_deck(), ds, none)
         return ds[residual_idx].copy()
 
     sol = optimize.root(residual, s0[unknowns], method="hybr", tol=1e-12)
-    if not sol.success or np.max(np.abs(residual(sol.x))) > 1e-6:
+    if sol.success and np.max(np.abs(residual(sol.x))) <= 1e-6:
+        return state(sol.x)
+    # A steep local slope at speed can unload a tyre's damper (its force follows the road's
+    # rate h_X V), leaving no exact equilibrium on the rough road at the start: then the
+    # vehicle starts from its equilibrium on the level road (docs/assumptions.md), and the
+    # settling period takes the small transient of the roughness under the wheels.
+    level = np.zeros_like(road_z)
+    sol = optimize.root(residual, s0[unknowns], args=(level,), method="hybr", tol=1e-12)
+    if not sol.success or np.max(np.abs(residual(sol.x, level))) > 1e-6:
         raise EquilibriumError(
             "vehicle.parameters: the vehicle has no static equilibrium on the road at the start "
             f"({sol.message.strip()}); check the masses, stiffnesses and the tyre radius"

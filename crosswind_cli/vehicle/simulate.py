@@ -62,6 +62,10 @@ HISTORY_CHANNELS: dict[str, tuple[int | slice, str, str]] = {
     "seat_ay": (L.O_SEAT_AY, "m/s^2", "driver-seat acceleration along body y"),
     "seat_az": (L.O_SEAT_AZ, "m/s^2", "driver-seat acceleration along body z"),
 }
+TOWER_CHANNELS: dict[str, tuple[int | slice, str, str]] = {
+    "tower_z_vt": (L.O_ZVT, "m", "vehicle head past the nearest tower's downstream boundary z_vt (8.4)"),
+    "shielding_ratio": (slice(L.O_SR, L.O_SR + 5), "1", "shielding ratios SR_S, SR_L, SR_P, SR_Y, SR_R applied"),
+}
 
 
 @dataclass
@@ -154,9 +158,20 @@ def simulate(case: CaseConfig, seed: int | None = None, base_dir=None) -> RunRes
     return run_result(case, seed, out, s0)
 
 
+def tower_window_mask(case: CaseConfig, body_X: np.ndarray) -> np.ndarray:
+    """True while the cg is within half of towers.window_widths tower widths of a tower (8.5)."""
+    half = 0.5 * case.towers.window_widths * case.towers.width
+    mask = np.zeros(body_X.shape, dtype=bool)
+    for x in case.tower_positions():
+        mask |= np.abs(body_X - x) <= half
+    return mask
+
+
 def run_result(case: CaseConfig, seed: int, out: np.ndarray, s0: np.ndarray) -> RunResult:
     """Histories, safety metrics and (when on) comfort of the kernel's output channels."""
     history = {name: out[:, col] for name, (col, _, _) in HISTORY_CHANNELS.items()}
+    if case.towers is not None:
+        history |= {name: out[:, col] for name, (col, _, _) in TOWER_CHANNELS.items()}
     ltr_f, ltr_r, ltr_v = load_transfer_ratios(history["wheel_Fz"])
     history["ltr_f"] = ltr_f
     history["ltr_r"] = ltr_r
@@ -164,7 +179,15 @@ def run_result(case: CaseConfig, seed: int, out: np.ndarray, s0: np.ndarray) -> 
     lateral = history["body_Y"] - s0[L.S_Y]
     history["lateral_displacement"] = lateral
     window = case.window_bounds()
-    metrics = assess_safety(history["t"], lateral, history["yaw"], history["wheel_Fz"], window, case.assessment.thresholds)
+    mask = None
+    if case.assessment.window == "towers":
+        mask = tower_window_mask(case, history["body_X"])
+        if not mask.any():
+            # the vehicle never reached a tower (it lost its course before): its state over
+            # the nominal window's time is assessed (docs/assumptions.md)
+            mask = None
+    metrics = assess_safety(history["t"], lateral, history["yaw"], history["wheel_Fz"], window, case.assessment.thresholds,
+                            mask=mask, wind=history["wind_Y"])
     comfort = None
     if case.comfort.enabled:
         from ..assessment.ride import assess_comfort
@@ -174,7 +197,7 @@ def run_result(case: CaseConfig, seed: int, out: np.ndarray, s0: np.ndarray) -> 
     return RunResult(out=out, seed=seed, window=window, metrics=metrics, history=history, comfort=comfort)
 
 
-HISTORY_UNITS = {name: unit for name, (_, unit, _) in HISTORY_CHANNELS.items()} | {
+HISTORY_UNITS = {name: unit for name, (_, unit, _) in (HISTORY_CHANNELS | TOWER_CHANNELS).items()} | {
     "ltr_f": "1",
     "ltr_r": "1",
     "ltr_v": "1",
@@ -182,7 +205,7 @@ HISTORY_UNITS = {name: unit for name, (_, unit, _) in HISTORY_CHANNELS.items()} 
     "vehicle_on_deck": "1",
     "deck_vertical_under_vehicle": "m",
 }
-HISTORY_DESCRIPTIONS = {name: desc for name, (_, _, desc) in HISTORY_CHANNELS.items()} | {
+HISTORY_DESCRIPTIONS = {name: desc for name, (_, _, desc) in (HISTORY_CHANNELS | TOWER_CHANNELS).items()} | {
     "ltr_f": "load transfer ratio of the front axle (4.53a)",
     "ltr_r": "load transfer ratio of the rear axle (4.53b)",
     "ltr_v": "load transfer ratio of the whole vehicle (4.54)",

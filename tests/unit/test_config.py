@@ -80,7 +80,8 @@ def test_every_field_has_a_default():
     # required keys only inside optional alternatives: a sweep's parameters, an inline
     # coefficient set, a user bridge file's path
     required = [p for p, info in iter_fields() if info.is_required() and not p.startswith("sweep.")
-                and not p.startswith(("aerodynamics.vehicle.", "aerodynamics.vehicle_on_deck.")) and p != "bridge.model.path"]
+                and not p.startswith(("aerodynamics.vehicle.", "aerodynamics.vehicle_on_deck.", "towers.shielding.ratios."))
+                and p != "bridge.model.path"]
     assert not required
 
 
