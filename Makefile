@@ -6,7 +6,7 @@ CW     := $(VENV)/bin/cw
 STAMP  := $(VENV)/.installed
 TSTAMP := $(VENV)/.installed-test
 
-.PHONY: demo test bench studies lint clean sysdeps
+.PHONY: demo test bench studies studies-all lint clean sysdeps
 
 $(PY):
 	$(PYTHON) -m venv $(VENV)
@@ -39,7 +39,12 @@ test: $(TSTAMP) sysdeps
 bench: $(STAMP)
 	$(PY) benchmarks/run.py
 
+# the quick studies (marked `quick: true`), rewriting their notes and reference summaries;
+# `make studies-all` runs every study
 studies: $(STAMP)
+	for s in $$(grep -l '^quick: true' studies/*.yaml); do $(CW) study run $$s || exit 1; done
+
+studies-all: $(STAMP)
 	for s in studies/*.yaml; do $(CW) study run $$s || exit 1; done
 
 lint: $(TSTAMP)

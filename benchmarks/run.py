@@ -6,7 +6,9 @@ Prints:
 * warm wall time of `cw sweep configs/ground.yaml` (the Figure 4.30 study) on all cores;
 * the bridge: modal Newmark per step, 100 s of buffeting, the full FE system per step and
   OpenSeesPy's transient analysis of the exported model per step (where it installs);
-* the coupled crossing: one full crossing at 60 km/h and the Figure 6.36 sweep.
+* the coupled crossing: one full crossing at 60 km/h and the Figure 6.36 sweep;
+* HPC: the speed-up from 1 to 2 jobs on a 100-point sweep and 1000 tower-passage
+  realisations by the practical method.
 """
 
 from __future__ import annotations
@@ -193,6 +195,24 @@ def crossing_seconds() -> tuple[float, float]:
     return time.perf_counter() - t0, float(r.iterations.mean())
 
 
+def sweep_speedup(n_points: int = 100) -> tuple[float, float, float]:
+    """Warm wall time of a 100-point sweep (tower passages in turbulent wind) with 1 and 2
+    jobs, in-process (start-up excluded), and the speed-up."""
+    from crosswind_cli.config.loading import load_case
+    from crosswind_cli.sweep.studies import run_sweep
+
+    path = ROOT / "configs" / "fragility_tower.yaml"
+    overrides = ["sweep.wind.values=[12]", "sweep.vehicle_speeds=[80 km/h]", f"sweep.realisations={n_points}"]
+    case, raw = load_case(path, overrides)
+    run_sweep(case, raw, str(path), path.parent, jobs=2)  # warm: kernels, road
+    times = []
+    for jobs in (1, 2):
+        t0 = time.perf_counter()
+        run_sweep(case, raw, str(path), path.parent, jobs=jobs)
+        times.append(time.perf_counter() - t0)
+    return times[0], times[1], times[0] / times[1]
+
+
 def timed(cmd: list[str], env: dict | None = None) -> float:
     t0 = time.perf_counter()
     subprocess.run(cmd, check=True, cwd=ROOT, env=env, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
@@ -237,6 +257,16 @@ def main() -> None:
         fig636 = timed(cmd)
     print(f"`cw sweep configs/comfort_bridge.yaml` (Figure 6.36 on the bridge, 9 crossings, all cores), warm: "
           f"{fig636:.1f} s")
+    t1, t2, speedup = sweep_speedup()
+    print(f"100-point sweep (tower passages, turbulent wind), in-process: 1 job {t1:.2f} s, 2 jobs {t2:.2f} s, "
+          f"speed-up {speedup:.2f}")
+    with tempfile.TemporaryDirectory() as out:
+        cmd = CW + ["sweep", "configs/fragility_tower.yaml", "-o", str(Path(out) / "f.h5"), "--no-progress",
+                    "--set", "sweep.wind.values=[8, 10, 12, 14, 16]", "--set", "sweep.vehicle_speeds=[60 km/h, 100 km/h]",
+                    "--set", "sweep.realisations=100"]
+        frag = timed(cmd)
+    print(f"1000 tower-passage realisations by the practical method (`cw sweep` fragility, all cores), warm: "
+          f"{frag:.1f} s")
     print(f"wind field, 2.4 km at 5 m (481 points) x 150 s at 0.05 s, u and w: {wind_field_seconds():.1f} s")
     with tempfile.TemporaryDirectory() as out:
         cmd = CW + ["sweep", "configs/comfort_ground.yaml", "-o", str(Path(out) / "c.h5"), "--no-progress"]

@@ -1,6 +1,7 @@
 title: "Accident vehicle speed against gust speed on the open road (Figure 4.30)"
 thesis_section: "4.7.2"
 analysis: accident_speed
+quick: true   # run by `make studies` and checked by `make test` against studies/accident_speed_ground.reference.json
 purpose: |
   For gust speeds of 10 to 30 m/s the lowest vehicle speed, between 20 and 150 km/h, at
   which each accident criterion fails within the 0.5 s gust: overturning by LTR_v,

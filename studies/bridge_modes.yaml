@@ -1,6 +1,7 @@
 title: "First modes of the cable-stayed bridge against the thesis, and the calibration of three deck values"
 thesis_section: "6.8"
 analysis: bridge_modes
+quick: true   # run by `make studies` and checked by `make test` against studies/bridge_modes.reference.json
 purpose: |
   The parametric finite-element model of `configs/bridge.yaml` (spans 344 + 688 + 344 m,
   34 m by 3.5 m steel box deck as a spine beam, two towers of two inclined legs, 160 stay

@@ -1,6 +1,7 @@
 title: "Seat-acceleration and steer spectra at 60 km/h, roughness in line and in plane"
 thesis_section: "4.7.3.1, 4.7.3.2"
 analysis: comfort_spectra
+quick: true   # run by `make studies` and checked by `make test` against studies/comfort_spectra_ground.reference.json
 purpose: |
   The lorry at 60 km/h under turbulent crosswind of 10 m/s mean with the (0.2, 0.7) driver,
   on Class B roughness in line (4.7.3.1), then in plane (4.7.3.2), evaluated over the last

@@ -1,6 +1,7 @@
 title: "The lorry crossing the cable-stayed bridge: kinematics and midspan responses (6.8, 6.8.1)"
 thesis_section: "6.8, 6.8.1"
 analysis: crossing_responses
+quick: true   # run by `make studies` and checked by `make test` against studies/crossing_responses.reference.json
 purpose: |
   The thesis's case study of the coupled road vehicle-bridge-wind system: the lorry of
   Table 4.2 crosses the 344 + 688 + 344 m cable-stayed bridge in Lane 1 (upwind, outer) at

@@ -1,6 +1,7 @@
 title: "Driver parameters by lane change, and the steering ratio"
 thesis_section: "4.7.1.3"
 analysis: driver_calibration
+quick: true   # run by `make studies` and checked by `make test` against studies/driver_calibration.reference.json
 purpose: |
   The thesis calibrates the driver of equation 4.52 with a 3.75 m lane change without
   wind: lambda1 and lambda2 each in 0.2, 0.4, ..., 1.0; a pair passes when the lateral

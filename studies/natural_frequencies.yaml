@@ -1,6 +1,7 @@
 title: "Natural frequencies of the lorry by linearisation of the kernel"
 thesis_section: "4.7.3.1"
 analysis: natural_frequencies
+quick: true   # run by `make studies` and checked by `make test` against studies/natural_frequencies.reference.json
 purpose: |
   The thesis quotes the lowest natural frequencies of the vehicle as 1.94 Hz (vertical)
   and 2.54 Hz (rotating, i.e. roll) when it explains the peaks of the seat-acceleration

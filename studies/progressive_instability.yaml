@@ -1,6 +1,7 @@
 title: "Progressive instability of the lorry under a sudden crosswind gust"
 thesis_section: "4.7.1"
 analysis: progressive_instability
+quick: true   # run by `make studies` and checked by `make test` against studies/progressive_instability.reference.json
 purpose: |
   The thesis's example of progressive instability: the lorry at 100 km/h on a Class B road
   with roughness in line, no driver, hit by a 30 m/s gust from 5.0 s to 5.5 s. Compared:

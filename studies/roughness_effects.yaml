@@ -1,6 +1,7 @@
 title: "Roughness in plane against in line, and Class C against Class B"
 thesis_section: "4.7.1.1, 4.7.1.2"
 analysis: roughness_effects
+quick: true   # run by `make studies` and checked by `make test` against studies/roughness_effects.reference.json
 purpose: |
   The 4.7.1 case (100 km/h, 30 m/s gust from 5.0 s to 5.5 s, no driver) run three times on
   the same random road: ISO 8608 Class B roughness in line (both wheel tracks equal), Class

@@ -1,6 +1,7 @@
 title: "Accident vehicle speed passing a tower against the open ground (Figure 8.28)"
 thesis_section: "8.6.4"
 analysis: tower_accident_speed
+quick: true   # run by `make studies` and checked by `make test` against studies/tower_accident_speed.reference.json
 purpose: |
   `configs/tower.yaml`: the accident vehicle speed by each criterion for the lorry passing
   a tower by the practical method of 8.6.3 (the tower on open ground at 250 m, a steady

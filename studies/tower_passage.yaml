@@ -1,6 +1,7 @@
 title: "The lorry passing the bridge's towers (8.6.1-8.6.3)"
 thesis_section: "8.6.1-8.6.3"
 analysis: tower_passage
+quick: true   # run by `make studies` and checked by `make test` against studies/tower_passage.reference.json
 purpose: |
   The thesis's case: the lorry at 80 km/h on the upwind first lane of the cable-stayed bridge
   under a turbulent crosswind of 15 m/s mean, Class B roughness in plane, driver (0.2, 0.7),

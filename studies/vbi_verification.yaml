@@ -1,6 +1,7 @@
 title: "Verification of the vehicle-bridge interaction: a sprung mass crossing a simply supported beam"
 thesis_section: "6.6, 6.7"
 analysis: vbi_verification
+quick: true   # run by `make studies` and checked by `make test` against studies/vbi_verification.reference.json
 purpose: |
   The partitioned scheme of 6.7 (the vehicle's RK4 step and the bridge's Newmark-beta step
   iterated within every time step, the deck under the tyre interpolated with the beam's

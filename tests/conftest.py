@@ -43,6 +43,19 @@ def interpreted_and_jitted(code: str, timeout: float = 600.0) -> list:
     return results
 
 
+_STUDY_RESULTS: dict[str, object] = {}
+
+
+def cached_study_result(path, jobs=1):
+    """A study's result, run once per test session (its results do not depend on jobs)."""
+    from crosswind_cli.study.runner import study_result
+
+    key = str(Path(path).resolve())
+    if key not in _STUDY_RESULTS:
+        _STUDY_RESULTS[key] = study_result(path, jobs=jobs)
+    return _STUDY_RESULTS[key]
+
+
 @pytest.fixture
 def case_factory():
     """Build a validated CaseConfig from nested overrides of the defaults."""

@@ -208,6 +208,45 @@ class _Progress:
             sys.stderr.write("\n")
 
 
+def parse_shard(text: str | None, env=None) -> tuple[int, int] | None:
+    """``I/N`` (1-based), or ``auto`` / ``auto/N`` from the scheduler's array variables:
+    Slurm's SLURM_ARRAY_TASK_ID, SLURM_ARRAY_TASK_MIN and SLURM_ARRAY_TASK_COUNT, or PBS's
+    PBS_ARRAY_INDEX (PBS Pro) / PBS_ARRAYID (Torque), the array running 1..N, with N given
+    (PBS exports no count)."""
+    import os
+
+    if text is None:
+        return None
+    env = os.environ if env is None else env
+    t = text.strip()
+    if t.startswith("auto"):
+        count_text = t[5:] if t.startswith("auto/") else None
+        if "SLURM_ARRAY_TASK_ID" in env:
+            task = int(env["SLURM_ARRAY_TASK_ID"])
+            first = int(env.get("SLURM_ARRAY_TASK_MIN", "0" if task == 0 else "1"))
+            count = int(count_text or env.get("SLURM_ARRAY_TASK_COUNT", 0))
+            index = task - first + 1
+        elif "PBS_ARRAY_INDEX" in env or "PBS_ARRAYID" in env:
+            task = int(env.get("PBS_ARRAY_INDEX", env.get("PBS_ARRAYID")))
+            if count_text is None:
+                raise ConfigError("--shard auto: PBS exports no array size; give it as --shard auto/N")
+            count = int(count_text)
+            index = task  # a PBS array for cw runs 1..N (qsub -J 1-N)
+        else:
+            raise ConfigError("--shard auto: no SLURM_ARRAY_TASK_ID or PBS_ARRAY_INDEX in the environment")
+        if count <= 0:
+            raise ConfigError("--shard auto: the array size is unknown; give it as --shard auto/N")
+    else:
+        try:
+            index_text, count_text = t.split("/")
+            index, count = int(index_text), int(count_text)
+        except ValueError:
+            raise ConfigError(f"--shard: expected I/N (for example 3/10) or auto, got {text!r}") from None
+    if not (count >= 1 and 1 <= index <= count):
+        raise ConfigError(f"--shard: shard {index} of {count} does not exist (1 <= I <= N)")
+    return index, count
+
+
 @app.command()
 @user_errors
 def sweep(
@@ -216,32 +255,92 @@ def sweep(
     jobs: Annotated[int, typer.Option("-j", "--jobs", help="Parallel workers; 0 = all cores.")] = 0,
     set_: SetOption = None,
     progress: Annotated[bool, typer.Option("--progress/--no-progress", help="Progress bar on stderr.")] = True,
-    backend: Annotated[str, typer.Option("--backend", help="joblib backend: threads (default) or processes.")] = "threads",
+    backend: Annotated[str, typer.Option("--backend", help="joblib backend: threads (default), processes or dask.")] = "threads",
+    shard: Annotated[str | None, typer.Option("--shard", help="Run the I-th of N disjoint slices: I/N, or auto "
+                                              "(Slurm or PBS array job; auto/N under PBS).")] = None,
+    resume: Annotated[bool, typer.Option("--resume", help="Continue a killed sweep from its journal "
+                                         "(OUTPUT.journal), computing only the missing points.")] = False,
+    scheduler: Annotated[str | None, typer.Option("--scheduler", help="dask.distributed scheduler address "
+                                                  "(with --backend dask).")] = None,
+    scheduler_file: Annotated[Path | None, typer.Option("--scheduler-file", help="dask scheduler file, as "
+                                                        "dask-jobqueue and `dask scheduler` write it.")] = None,
 ) -> None:
-    """Run the study the config's `sweep:` section describes (grid or critical)."""
+    """Run the study the config's `sweep:` section describes (grid, critical or fragility)."""
     from ..config.loading import config_sha256, resolved_yaml
     from ..results.files import write_sweep
     from ..results.show import sweep_table
-    from ..sweep.execution import BACKENDS
+    from ..sweep.execution import BACKENDS, Journal
     from ..sweep.studies import run_sweep
 
     if backend not in BACKENDS:
         raise ConfigError(f"--backend: must be one of {', '.join(BACKENDS)}, got {backend!r}")
+    if (scheduler or scheduler_file) and backend != "dask":
+        raise ConfigError("--scheduler / --scheduler-file go with --backend dask")
+    if backend == "dask" and not (scheduler or scheduler_file):
+        raise ConfigError("--backend dask needs --scheduler ADDRESS or --scheduler-file FILE")
+    shard_ix = parse_shard(shard)
     case, raw = _load(config, set_)
     if output is None:
         output = Path("results") / f"{config.stem}.h5"
     _check_output(output)
+    text = resolved_yaml(case)
+    sha = config_sha256(text)
+    journal = Journal(output.with_name(output.name + ".journal"), sha, resume)
     bar = _Progress(progress and sys.stderr.isatty())
+    client = None
+    # the journal stays when the sweep is interrupted (Ctrl-C; SIGTERM and SIGKILL never reach
+    # here) so that --resume continues; it goes with success and with errors
+    keep_journal = False
     try:
+        if backend == "dask":
+            client = _dask_client(scheduler, scheduler_file)
         with _naming(config):
             outcome = run_sweep(case, raw, str(config), config.parent, jobs=jobs, progress=bar,
-                                on_total=bar.set_total, backend=backend)
+                                on_total=bar.set_total, backend=backend, journal=journal, shard=shard_ix)
+        write_sweep(output, outcome, text, sha)
+    except KeyboardInterrupt:
+        keep_journal = True
+        raise
     finally:
         bar.close()
-    text = resolved_yaml(case)
-    write_sweep(output, outcome, text, config_sha256(text))
+        journal.close(remove=not keep_journal)
+        if client is not None:
+            client.close()
+    if resume:
+        typer.echo(f"resumed {journal.reused} points from {journal.path}")
     typer.echo(sweep_table(outcome))
-    typer.echo(f"wrote {output} ({len(outcome.points)} points)")
+    where = f" (shard {shard_ix[0]} of {shard_ix[1]})" if shard_ix else ""
+    typer.echo(f"wrote {output}{where} ({len(outcome.points)} points)")
+
+
+def _dask_client(address: str | None, scheduler_file: Path | None):
+    try:
+        from dask.distributed import Client
+    except ImportError:
+        raise ConfigError("--backend dask needs the dask extra: pip install 'crosswind_cli[dask]'") from None
+    try:
+        if scheduler_file is not None:
+            if not scheduler_file.is_file():
+                raise ConfigError(f"--scheduler-file: {scheduler_file}: file not found")
+            return Client(scheduler_file=str(scheduler_file), timeout="20s")
+        return Client(address, timeout="20s")
+    except (OSError, TimeoutError) as exc:
+        raise ConfigError(f"--scheduler: cannot reach the dask scheduler: {exc}") from None
+
+
+@app.command()
+@user_errors
+def merge(
+    parts: Annotated[list[Path], typer.Argument(help="Shard files of one sweep (cw sweep --shard I/N).",
+                                               show_default=False)],
+    output: Annotated[Path, typer.Option("-o", "--output", help="The merged results file.")] = Path("results/merged.h5"),
+) -> None:
+    """Merge the shard files of one sweep into the file a single run would have written."""
+    from ..results.merge import merge_shards
+
+    _check_output(output)
+    n_points = merge_shards(parts, output)
+    typer.echo(f"wrote {output} ({len(parts)} shards, {n_points} points)")
 
 
 @app.command()
@@ -408,6 +507,24 @@ def study_run(
 
     note = run_study(study, jobs=jobs)
     typer.echo(f"wrote {note}")
+
+
+@study_app.command("check")
+@user_errors
+def study_check(
+    study: Annotated[Path, typer.Argument(help="A study file studies/NAME.yaml.", show_default=False)],
+    jobs: Annotated[int, typer.Option("-j", "--jobs", help="Parallel workers; 0 = all cores.")] = 0,
+) -> None:
+    """Run a study and compare it with its committed reference summary; exit 1 on a regression."""
+    from ..study.runner import check_study
+
+    problems = check_study(study, jobs=jobs)
+    if problems:
+        typer.echo(f"{study}: {len(problems)} regressions against {study.with_name(study.stem + '.reference.json')}:")
+        for p in problems:
+            typer.echo(f"  {p}")
+        raise typer.Exit(1)
+    typer.echo(f"{study}: matches its reference")
 
 
 @app.command()

@@ -568,7 +568,36 @@ class CriticalSweep(StrictModel):
     )
 
 
-SweepConfig = Annotated[GridSweep | CriticalSweep, Field(discriminator="kind")]
+class FragilitySweep(StrictModel):
+    """Monte Carlo accident fragility (thesis 9.2, point 4): for each vehicle speed and mean
+    wind speed, N turbulent wind realisations; the probability of each accident with its
+    binomial confidence interval and a lognormal fragility curve per criterion."""
+
+    kind: Literal["fragility"] = Field("fragility", description="Sweep kind tag [-].")
+    wind: SweepParameter = Field(
+        default_factory=lambda: SweepParameter(path="wind.mean_speed", values=[10, 15, 20, 25]),
+        description="The wind-speed parameter the curves are drawn against [unit of the key].",
+    )
+    vehicle_speeds: list[Speed] = Field(
+        default_factory=lambda: [80 / 3.6], min_length=1, max_length=20,
+        description="Vehicle speeds, one family of curves each [m/s; accepts '80 km/h'].",
+    )
+    realisations: int = Field(100, ge=2, le=100000, description="Turbulent realisations per wind and vehicle speed [-].")
+    vary_road: bool = Field(
+        False, description="Draw a new road roughness for every realisation too; false keeps the case's road "
+        "(common) and varies the wind only [-]."
+    )
+    criteria: list[Criterion] = Field(
+        default_factory=lambda: ["overturning", "course_deviation"], min_length=1, description="Criteria [-]."
+    )
+    confidence: float = Field(0.95, gt=0.5, lt=1.0, description="Level of the Clopper-Pearson intervals [-].")
+    probability_levels: list[Annotated[float, Field(gt=0, lt=1)]] = Field(
+        default_factory=lambda: [0.1, 0.5], min_length=1,
+        description="Accident probabilities whose wind speed the table reports [-].",
+    )
+
+
+SweepConfig = Annotated[GridSweep | CriticalSweep | FragilitySweep, Field(discriminator="kind")]
 
 
 # --------------------------------------------------------------------------------------
@@ -628,8 +657,10 @@ class CaseConfig(StrictModel):
                 raise ValueError("vehicle: null needs a bridge (the bridge alone under wind)")
             if self.comfort.enabled:
                 raise ValueError("comfort.enabled needs a vehicle")
-            if self.sweep is not None and self.sweep.kind == "critical":
-                raise ValueError("a critical sweep needs a vehicle")
+            if self.sweep is not None and self.sweep.kind in ("critical", "fragility"):
+                raise ValueError(f"a {self.sweep.kind} sweep needs a vehicle")
+        if self.sweep is not None and self.sweep.kind == "fragility" and self.wind.turbulence is None:
+            raise ValueError("a fragility sweep draws turbulent realisations: give wind.turbulence")
         if self.comfort.enabled:
             distance = self.vehicle.speed * self.end_time()
             end = self.comfort.end_distance if self.comfort.end_distance is not None else distance

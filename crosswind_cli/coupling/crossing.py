@@ -52,7 +52,8 @@ def _check(case: CaseConfig, reach: float) -> None:
         )
 
 
-def simulate_crossing(case: CaseConfig, seed: int, base_dir=None, vehicle_acts_on_deck: bool = True) -> RunResult:
+def simulate_crossing(case: CaseConfig, seed: int, base_dir=None, vehicle_acts_on_deck: bool = True,
+                      road_seed: int | None = None) -> RunResult:
     """The vehicle of ``case`` crossing its bridge (thesis 6.7); see the module docstring.
 
     ``vehicle_acts_on_deck=False`` keeps everything but the vehicle's action on the bridge
@@ -69,7 +70,7 @@ def simulate_crossing(case: CaseConfig, seed: int, base_dir=None, vehicle_acts_o
     x_nodes = modes.deck_x
     deck_x = np.ascontiguousarray(x_nodes - x_nodes[0], dtype=float)
     length = float(deck_x[-1])
-    p, road_z, road_geom, wind, s0 = prepare(case, seed, min_length=cr.approach_length + length)
+    p, road_z, road_geom, wind, s0 = prepare(case, seed, min_length=cr.approach_length + length, road_seed=road_seed)
     dt = case.simulation.time_step
     n_steps = int(round(case.end_time() / dt))
 

@@ -98,6 +98,7 @@ def plot_file(path: Path | str, out_dir: Path | str) -> list[Path]:
         "road": _draw_road,
         "modes": _draw_modes,
         "bridge_run": _draw_bridge_run,
+        "fragility": _draw_fragility,
     }
     with plt.rc_context(STYLE):
         try:
@@ -166,6 +167,7 @@ REQUIRED = {
     "road": {"road": ("x", "y", "z")},
     "modes": {"modes": ("frequency_hz", "type"), "deck_shapes": ("x", "lateral", "vertical", "torsion", "longitudinal")},
     "bridge_run": {"bridge": ("t", "midspan_lateral", "midspan_vertical", "midspan_torsion", "spectrum_f")},
+    "fragility": {"fragility": ("vehicle_speed_kmh", "wind"), "points": ()},
 }
 
 
@@ -1537,3 +1539,39 @@ def _draw_bridge_run(ctx: _Context) -> None:
     axes[-1].set_xlabel(_label("frequency", "Hz"))
     ctx.save(fig, "bridge_spectra.png", "Amplitude spectra of the midspan responses",
              "dashed: the first modal frequency of each type")
+
+
+def _draw_fragility(ctx: _Context) -> None:
+    """Accident probability against the wind speed with its confidence intervals and the
+    fitted lognormal curves, one panel per criterion, one colour per vehicle speed."""
+    import h5py
+    from scipy.stats import norm
+
+    with h5py.File(ctx.source, "r") as f:
+        g = f["fragility"]
+        criteria = [_text(c) for c in g.attrs["criteria"]]
+        speeds = g["vehicle_speed_kmh"][()]
+        wind = g["wind"][()]
+        unit = str(_text(g["wind"].attrs.get("units", "")))
+        conf = float(g.attrs["confidence"])
+        n = int(g.attrs["realisations"])
+        path = str(_text(g.attrs["wind_path"]))
+        data = {c: {k: g[c][k][()] for k in ("probability", "ci_low", "ci_high", "median", "beta")} for c in criteria}
+    fig, axes = ctx.figure(1, len(criteria), size=(5.2 * len(criteria), 4.4), squeeze=False)
+    ww = np.linspace(max(1e-3, 0.5 * wind.min()), 1.15 * wind.max(), 300)
+    for ax, c in zip(axes[0], criteria, strict=True):
+        d = data[c]
+        for a, v in enumerate(speeds):
+            color = f"C{a}"
+            p = d["probability"][a]
+            ax.errorbar(wind, p, yerr=[p - d["ci_low"][a], d["ci_high"][a] - p], fmt="o", ms=4, color=color,
+                        capsize=3, label=f"{v:.0f} km/h")
+            if np.isfinite(d["median"][a]):
+                ax.plot(ww, norm.cdf(np.log(ww / d["median"][a]) / d["beta"][a]), "-", color=color, lw=1.2)
+        ax.set_ylim(-0.03, 1.03)
+        ax.set_xlabel(_label(path, unit))
+        ax.set_ylabel(_label(f"probability of {c.replace('_', ' ')}", "1"))
+        _legend(ax, loc="upper left", fontsize=8)
+    ctx.save(fig, "fragility.png", "Accident fragility against the wind speed",
+             f"markers: {n} realisations per point with {100 * conf:.0f} % Clopper-Pearson intervals; "
+             "lines: maximum-likelihood lognormal fragility curves")

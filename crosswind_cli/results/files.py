@@ -15,6 +15,7 @@ from ..vehicle.simulate import HISTORY_DESCRIPTIONS, HISTORY_UNITS, RunResult
 from .hdf5 import atomic_h5, write_dataset, write_provenance
 
 PATH_UNITS = {
+    "realisation": "1",
     "vehicle.speed": "m/s",
     "wind.gust.speed": "m/s",
     "wind.mean_speed": "m/s",
@@ -79,7 +80,11 @@ def write_sweep(path: Path | str, outcome: SweepOutcome, config_yaml: str, sha: 
     comparison's ``/critical_<name>`` with its ``/points_<name>``)."""
     with atomic_h5(path) as f:
         write_provenance(f, outcome.kind, config_yaml, sha)
+        if outcome.shard is not None:
+            f.attrs["shard_index"], f.attrs["shard_count"] = outcome.shard
         write_points_group(f, "points", outcome)
+        if outcome.fragility is not None:
+            write_fragility_group(f, outcome.fragility)
         if outcome.critical is not None:
             write_critical_group(f, "critical", outcome.critical)
         for group, comp in outcome.extra.get("comparisons", []):
@@ -110,9 +115,45 @@ def write_points_group(f, name: str, outcome: SweepOutcome) -> None:
         columns.append(name_)
     write_dataset(g, "seed", np.array([pt.seed for pt in outcome.points], dtype=np.int64), "1", "random seed of the point")
     write_dataset(g, "point_id", np.array([pt.id for pt in outcome.points], dtype=object), "1", "stable point id")
-    write_dataset(g, "stage", np.array(outcome.stages, dtype=object), "1", "grid or bisection")
+    write_dataset(g, "stage", np.array(outcome.stages, dtype=object), "1", "grid, bisection or realisation")
     columns += ["seed", "point_id", "stage"]
+    if outcome.kind == "critical":
+        write_dataset(g, "round", np.array([o[0] for o in outcome.order], dtype=np.int64), "1",
+                      "0 for the coarse grid, then the bisection round")
+        write_dataset(g, "outer_index", np.array([o[1] for o in outcome.order], dtype=np.int64), "1",
+                      "index of the point's outer value")
+        columns += ["round", "outer_index"]
+    else:
+        write_dataset(g, "index", np.array([o[0] for o in outcome.order], dtype=np.int64), "1",
+                      "the point's place in the sweep's plan")
+        columns += ["index"]
     g.attrs["columns"] = columns
+
+
+def write_fragility_group(f, frag: dict) -> None:
+    """``/fragility``: counts, probabilities with their intervals, and the lognormal curves."""
+    g = f.create_group("fragility")
+    g.attrs["wind_path"] = frag["wind_path"]
+    g.attrs["realisations"] = frag["realisations"]
+    g.attrs["confidence"] = frag["confidence"]
+    g.attrs["probability_levels"] = np.array(frag["levels"], dtype=float)
+    g.attrs["criteria"] = list(frag["criteria"])
+    write_dataset(g, "vehicle_speed_kmh", np.array(frag["vehicle_speeds"]) * 3.6, "km/h", "vehicle speed of each row")
+    write_dataset(g, "wind", np.array(frag["winds"], dtype=float), swept_units(frag["wind_path"]),
+                  f"the wind parameter {frag['wind_path']}, one column each")
+    for c in frag["criteria"]:
+        d = frag[c]
+        cg = g.create_group(c)
+        write_dataset(cg, "failures", d["failures"], "1", "realisations with the accident, (vehicle, wind)")
+        write_dataset(cg, "probability", d["probability"], "1", "accident probability, (vehicle, wind)")
+        write_dataset(cg, "ci_low", d["ci_low"], "1", "Clopper-Pearson interval, lower end")
+        write_dataset(cg, "ci_high", d["ci_high"], "1", "Clopper-Pearson interval, upper end")
+        write_dataset(cg, "median", d["median"], swept_units(frag["wind_path"]), "lognormal median theta, per vehicle")
+        write_dataset(cg, "beta", d["beta"], "1", "lognormal dispersion beta, per vehicle")
+        write_dataset(cg, "status", np.array(d["status"], dtype=object), "1", "fitted | no_failures | all_fail")
+        for lev, vals in d["wind_at"].items():
+            write_dataset(cg, f"wind_at_p{lev:g}", vals, swept_units(frag["wind_path"]),
+                          f"wind at which the probability reaches {lev:g}")
 
 
 def write_critical_group(f, name: str, c: dict) -> None:
@@ -123,7 +164,8 @@ def write_critical_group(f, name: str, c: dict) -> None:
         cg.attrs["label"] = c["label"]
     outer = "gust_speed" if c["outer_path"] == "wind.gust.speed" else c["outer_path"]
     write_dataset(cg, outer, np.array(c["outer_values"], dtype=float), swept_units(c["outer_path"]))
-    cols = [outer]
+    write_dataset(cg, "outer_index", np.array(c["outer_index"], dtype=np.int64), "1", "index of the outer value")
+    cols = [outer, "outer_index"]
     for crit in c["criteria"]:
         write_dataset(cg, f"accident_vehicle_speed_{crit}", c[f"accident_vehicle_speed_{crit}"], "km/h",
                       f"lowest vehicle speed at which {crit} occurs (NaN: none in range)")

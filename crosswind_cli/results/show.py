@@ -70,6 +70,12 @@ def critical_table(critical: dict[str, Any], speed_range: tuple[float, float] | 
 
 def sweep_table(outcome) -> str:
     """Summary of a finished sweep for the terminal."""
+    if outcome.kind == "fragility":
+        from ..sweep.fragility import fragility_table
+
+        if outcome.fragility is None:
+            return f"{len(outcome.points)} realisations of this shard; the fragility table comes with cw merge"
+        return fragility_table(outcome.fragility)
     if outcome.critical is not None:
         text = critical_table(outcome.critical)
         for _group, comp in outcome.extra.get("comparisons", []):

@@ -1,4 +1,6 @@
-"""`cw study run studies/NAME.yaml`: run a thesis reproduction and write studies/NAME.md.
+"""`cw study run studies/NAME.yaml`: run a thesis reproduction and write studies/NAME.md
+and its reference summary studies/NAME.reference.json; `cw study check` compares a new run
+with that reference.
 
 A study file holds ``title``, ``thesis_section``, ``purpose``, ``analysis`` (one of
 :data:`crosswind_cli.study.analyses.ANALYSES`), ``config`` (a case config mapping; relative
@@ -7,10 +9,14 @@ paths from the study's folder), ``thesis`` (the reported values) and ``discussio
 
 from __future__ import annotations
 
+import json
+import math
 import platform
 import time
 from pathlib import Path
 from typing import Any
+
+import numpy as np
 
 from .. import __version__
 from ..config.loading import (
@@ -84,7 +90,83 @@ def run_study(path: Path | str, jobs: int | None = None, note_path: Path | str |
     note = render_note(study, result, study.get("setup") or config_summary(case), provenance)
     out = Path(note_path) if note_path else path.with_suffix(".md")
     write_text_atomic(out, note)
+    if note_path is None:
+        write_text_atomic(reference_path(path), json.dumps(reference_of(result, text), indent=1, sort_keys=True,
+                                                           default=_json_default) + "\n")
     return out
+
+
+def reference_path(study_path: Path | str) -> Path:
+    """The committed reference summary of a study: studies/NAME.reference.json."""
+    p = Path(study_path)
+    return p.with_name(p.stem + ".reference.json")
+
+
+def _json_default(v: Any) -> Any:
+    if isinstance(v, np.ndarray):
+        return v.tolist()
+    if isinstance(v, np.generic):
+        return v.item()
+    return str(v)
+
+
+def reference_of(result: StudyResult, config_yaml: str) -> dict[str, Any]:
+    """What `cw study check` compares: every comparison's cw value, every finding's verdict and
+    the analysis's summary."""
+    return {
+        "config_sha256": config_sha256(config_yaml),
+        "comparisons": {c.quantity: c.cw for c in result.comparisons},
+        "findings": {f.statement: bool(f.holds) for f in result.findings},
+        "summary": json.loads(json.dumps(result.summary, default=_json_default)),
+    }
+
+
+def _numbers_differ(a: Any, b: Any, rtol: float, atol: float, where: str, out: list[str]) -> None:
+    if isinstance(a, dict) and isinstance(b, dict):
+        for k in sorted(set(a) | set(b)):
+            if k not in a or k not in b:
+                out.append(f"{where}.{k}: {'new' if k not in b else 'gone'}")
+            else:
+                _numbers_differ(a[k], b[k], rtol, atol, f"{where}.{k}", out)
+    elif isinstance(a, list) and isinstance(b, list):
+        if len(a) != len(b):
+            out.append(f"{where}: {len(a)} items, the reference {len(b)}")
+            return
+        for i, (x, y) in enumerate(zip(a, b, strict=True)):
+            _numbers_differ(x, y, rtol, atol, f"{where}[{i}]", out)
+    elif isinstance(a, bool) or isinstance(b, bool) or isinstance(a, str) or isinstance(b, str) or a is None \
+            or b is None:
+        if a != b:
+            out.append(f"{where}: {a!r}, the reference {b!r}")
+    else:
+        x, y = float(a), float(b)
+        if math.isnan(x) and math.isnan(y):
+            return
+        if not (abs(x - y) <= atol + rtol * abs(y)):
+            out.append(f"{where}: {x!r}, the reference {y!r} (tolerance {rtol:g} relative + {atol:g})")
+
+
+def check_study(path: Path | str, result: StudyResult | None = None, jobs: int | None = 1) -> list[str]:
+    """Compare a study's run with its committed reference; returns the regressions (empty:
+    none). Tolerances from the study's ``check: {rtol, atol}`` (default 1e-6, 1e-12): the
+    runs are deterministic, so only floating-point noise between machines is allowed."""
+    path = Path(path)
+    study, case, _ = load_study(path)
+    ref_file = reference_path(path)
+    if not ref_file.is_file():
+        raise ConfigError(f"{ref_file}: no reference summary; `cw study run {path}` writes it")
+    reference = json.loads(ref_file.read_text(encoding="utf-8"))
+    if result is None:
+        result = study_result(path, jobs)
+    now = reference_of(result, resolved_yaml(case))
+    tol = study.get("check") or {}
+    rtol, atol = float(tol.get("rtol", 1e-6)), float(tol.get("atol", 1e-12))
+    problems: list[str] = []
+    if now["config_sha256"] != reference.get("config_sha256"):
+        problems.append("config_sha256: the study's resolved config changed since the reference was written")
+    for key in ("comparisons", "findings", "summary"):
+        _numbers_differ(now[key], reference.get(key), rtol, atol, key, problems)
+    return problems
 
 
 def study_result(path: Path | str, jobs: int | None = 1) -> StudyResult:

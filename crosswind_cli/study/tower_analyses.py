@@ -226,3 +226,45 @@ def tower_accident_speed(case, raw, thesis, base_dir, jobs) -> StudyResult:
                    "tower": {c: speeds(tower, c).tolist() for c in tower["criteria"]},
                    "ground": {c: speeds(ground, c).tolist() for c in ground["criteria"]}}
     return res
+
+
+@analysis("fragility")
+def fragility_study(case, raw, thesis, base_dir, jobs) -> StudyResult:
+    from ..sweep.fragility import fragility_table
+    from ..sweep.studies import run_sweep
+
+    outcome = run_sweep(case, raw, "study", base_dir, jobs=jobs)
+    frag = outcome.fragility
+    res = StudyResult()
+    res.tables.append(("Lognormal fragility per vehicle speed and criterion (the table a traffic manager can act on)",
+                       "```\n" + fragility_table(frag) + "\n```"))
+    winds = frag["winds"]
+    for c in frag["criteria"]:
+        d = frag[c]
+        rows = []
+        for a, v in enumerate(frag["vehicle_speeds"]):
+            rows.append([v * 3.6] + [f"{p:.2f} ({lo:.2f}-{hi:.2f})" for p, lo, hi in
+                                     zip(d["probability"][a], d["ci_low"][a], d["ci_high"][a], strict=True)])
+        res.tables.append((f"Probability of {c.replace('_', ' ')} ({100 * frag['confidence']:.0f} % Clopper-Pearson "
+                           f"interval), {frag['realisations']} realisations per cell", markdown_table(
+                               ["vehicle speed [km/h]"] + [f"{w:g} m/s" for w in winds], rows)))
+    cd = frag["course_deviation"] if "course_deviation" in frag["criteria"] else None
+    ot = frag["overturning"] if "overturning" in frag["criteria"] else None
+    if cd is not None:
+        rising = all(np.all(np.diff(cd["probability"][a]) >= -0.15) for a in range(len(frag["vehicle_speeds"])))
+        res.findings.append(Finding("the probability of course deviation rises with the mean wind speed", rising,
+                                    "no drop of more than 0.15 between neighbouring wind speeds at any vehicle speed"))
+        med = cd["median"]
+        res.findings.append(Finding("the faster the lorry, the lower the wind at which it deviates (median)",
+                                    bool(np.all(np.diff(med) < 0)),
+                                    "medians " + ", ".join(f"{fmt(float(m))} m/s at {fmt(v * 3.6)} km/h"
+                                                           for m, v in zip(med, frag["vehicle_speeds"], strict=True))))
+    if cd is not None and ot is not None:
+        earlier = [(not math.isfinite(o)) or c_ < o for c_, o in zip(cd["median"], ot["median"], strict=True)]
+        res.findings.append(Finding("passing the tower, course deviation is the likelier accident (8.6.4)",
+                                    all(earlier), "course deviation median below the overturning one (or no "
+                                    "overturning) at every vehicle speed"))
+    res.summary = {"medians": {c: [float(x) for x in frag[c]["median"]] for c in frag["criteria"]},
+                   "betas": {c: [float(x) for x in frag[c]["beta"]] for c in frag["criteria"]},
+                   "failures": {c: frag[c]["failures"].tolist() for c in frag["criteria"]}}
+    return res

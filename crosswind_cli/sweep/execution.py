@@ -1,28 +1,38 @@
 """Running many points in parallel with joblib, in a deterministic order.
 
 Results come back in the order the points were given, whatever the number of workers or
-the backend, so that any ``--jobs`` gives identical results. Two joblib backends:
+the backend, so that any ``--jobs`` gives identical results. Three joblib backends:
 
 * ``threads`` (default): the RK4 kernel releases the GIL (``nogil=True``), so threads run
   it in parallel without the start-up cost of worker processes;
-* ``processes``: joblib's loky worker processes (for GIL-bound work or isolation).
+* ``processes``: joblib's loky worker processes (for GIL-bound work or isolation);
+* ``dask``: joblib's Dask backend on an existing dask.distributed cluster (the ``dask``
+  extra).
+
+A :class:`Journal` records finished points so that a killed sweep resumes.
 """
 
 from __future__ import annotations
 
+import contextlib
+import json
 import os
+import time
 from collections.abc import Callable, Sequence
+from pathlib import Path
 from typing import Any
 
+import numpy as np
 from joblib import Parallel, delayed
 
+from ..config.loading import ConfigError
 from ..vehicle.simulate import simulate
 from .points import Point
 
 
 def evaluate_point(point: Point) -> dict[str, Any]:
     """Simulate one point and return its safety metrics (runs in a worker)."""
-    result = simulate(point.case, seed=point.seed, base_dir=point.base_dir)
+    result = simulate(point.case, seed=point.seed, base_dir=point.base_dir, road_seed=point.road_seed)
     return result.point_metrics()
 
 
@@ -36,7 +46,88 @@ def resolve_jobs(jobs: int | None) -> int:
     return jobs
 
 
-BACKENDS = ("threads", "processes")
+BACKENDS = ("threads", "processes", "dask")
+
+
+def _jsonable(metrics: dict[str, Any]) -> dict[str, Any]:
+    out = {}
+    for k, v in metrics.items():
+        if isinstance(v, (bool, np.bool_)):
+            out[k] = bool(v)
+        elif isinstance(v, (int, np.integer)) and not isinstance(v, bool):
+            out[k] = int(v)
+        elif isinstance(v, (float, np.floating)):
+            out[k] = float(v)
+        else:
+            out[k] = v
+    return out
+
+
+class Journal:
+    """The points a sweep has finished, one JSON line each, appended as they come back, so
+    that a sweep killed at any moment can resume (``--resume``) with only the missing points.
+
+    The first line holds the resolved config's sha256; a journal of another config is
+    refused. A line cut by the kill is ignored. Floats round-trip exactly (repr), so resumed
+    results equal an uninterrupted run's.
+    """
+
+    VERSION = 1
+
+    def __init__(self, path: Path | str, sha: str, resume: bool):
+        self.path = Path(path)
+        self.sha = sha
+        self.done: dict[str, tuple[int, dict[str, Any]]] = {}
+        self.reused = 0
+        if resume and self.path.exists():
+            lines = self.path.read_text(encoding="utf-8").splitlines()
+            header = json.loads(lines[0]) if lines else {}
+            if header.get("config_sha256") != sha:
+                raise ConfigError(f"{self.path}: the journal belongs to another config (config_sha256 "
+                                  f"{header.get('config_sha256')}, this one {sha}); remove it or run without --resume")
+            for line in lines[1:]:
+                try:
+                    rec = json.loads(line)
+                except json.JSONDecodeError:
+                    continue  # the line the kill cut short
+                self.done[rec["id"]] = (int(rec["seed"]), rec["metrics"])
+            self._fh = self.path.open("a", encoding="utf-8")
+        else:
+            self._fh = None  # opened with the first finished point: bad input leaves nothing
+        self._last_sync = time.monotonic()
+
+    def _open(self) -> None:
+        self.path.parent.mkdir(parents=True, exist_ok=True)
+        self._fh = self.path.open("w", encoding="utf-8")
+        self._fh.write(json.dumps({"cw_journal": self.VERSION, "config_sha256": self.sha}) + "\n")
+        self._sync(force=True)
+
+    def get(self, point: Point) -> dict[str, Any] | None:
+        hit = self.done.get(point.id)
+        if hit is None or hit[0] != point.seed:
+            return None
+        self.reused += 1
+        return hit[1]
+
+    def record(self, point: Point, metrics: dict[str, Any]) -> None:
+        if self._fh is None:
+            self._open()
+        self._fh.write(json.dumps({"id": point.id, "seed": point.seed, "metrics": _jsonable(metrics)}) + "\n")
+        self._sync()
+
+    def _sync(self, force: bool = False) -> None:
+        self._fh.flush()
+        now = time.monotonic()
+        if force or now - getattr(self, "_last_sync", 0.0) > 0.5:
+            os.fsync(self._fh.fileno())
+            self._last_sync = now
+
+    def close(self, remove: bool = False) -> None:
+        if self._fh is not None and not self._fh.closed:
+            self._sync(force=True)
+            self._fh.close()
+        if remove:
+            self.path.unlink(missing_ok=True)
 
 
 def run_points(
@@ -44,29 +135,51 @@ def run_points(
     jobs: int | None = None,
     progress: Callable[[int], None] | None = None,
     backend: str = "threads",
+    journal: Journal | None = None,
 ) -> list[dict[str, Any]]:
-    """Evaluate points, in parallel when ``jobs`` > 1, returning metrics in input order."""
+    """Evaluate points, in parallel when ``jobs`` > 1, returning metrics in input order.
+
+    Points a ``journal`` already holds are not simulated again; new results are added to it
+    as they come back. The ``dask`` backend needs a dask.distributed Client made current
+    (``cw sweep --backend dask --scheduler ADDRESS`` does it), and uses all its workers.
+    """
     if backend not in BACKENDS:
         raise ValueError(f"backend must be one of {BACKENDS}, got {backend!r}")
-    n_jobs = resolve_jobs(jobs)
     if not points:
         return []
-    if n_jobs == 1 or len(points) == 1:
-        out = []
-        for pt in points:
-            out.append(evaluate_point(pt))
+    out: list[dict[str, Any] | None] = [None] * len(points)
+    todo = []
+    for k, pt in enumerate(points):
+        hit = journal.get(pt) if journal is not None else None
+        if hit is not None:
+            out[k] = hit
             if progress:
                 progress(1)
-        return out
-    parallel = Parallel(
-        n_jobs=n_jobs,
-        return_as="generator",
-        batch_size="auto",
-        prefer="threads" if backend == "threads" else "processes",
-    )
-    out = []
-    for res in parallel(delayed(evaluate_point)(pt) for pt in points):
-        out.append(res)
+        else:
+            todo.append(k)
+    n_jobs = resolve_jobs(jobs)
+
+    def done(k: int, res: dict[str, Any]) -> None:
+        out[k] = res
+        if journal is not None:
+            journal.record(points[k], res)
         if progress:
             progress(1)
-    return out
+
+    if backend != "dask" and (n_jobs == 1 or len(todo) <= 1):
+        for k in todo:
+            done(k, evaluate_point(points[k]))
+        return out  # type: ignore[return-value]
+    if backend == "dask":
+        from joblib import parallel_backend
+
+        context = parallel_backend("dask")
+        parallel = Parallel(n_jobs=-1, return_as="generator", batch_size="auto")
+    else:
+        context = contextlib.nullcontext()
+        parallel = Parallel(n_jobs=n_jobs, return_as="generator", batch_size="auto",
+                            prefer="threads" if backend == "threads" else "processes")
+    with context:
+        for k, res in zip(todo, parallel(delayed(evaluate_point)(points[k]) for k in todo), strict=True):
+            done(k, res)
+    return out  # type: ignore[return-value]

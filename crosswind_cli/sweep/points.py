@@ -80,6 +80,7 @@ class Point:
     case: CaseConfig
     seed: int
     base_dir: Path | None = None  # the config's folder, for relative bridge-file paths
+    road_seed: int | None = None  # the road's own seed when it differs from the point's (fragility)
 
     @property
     def id(self) -> str:

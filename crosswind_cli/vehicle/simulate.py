@@ -124,17 +124,18 @@ def wind_field_for(case: CaseConfig, seed: int, min_length: float = 0.0):
     return cached_field(turb, case.wind.mean_speed, length, duration, seed, rngs)
 
 
-def prepare(case: CaseConfig, seed: int, min_length: float = 0.0):
+def prepare(case: CaseConfig, seed: int, min_length: float = 0.0, road_seed: int | None = None):
     """Pack a case into the kernel's arrays (done once per run, outside the kernel); the wind
-    field covers at least ``min_length`` of road [m]."""
+    field covers at least ``min_length`` of road [m]; the road draws from ``road_seed`` when
+    given (else from ``seed``)."""
     wind = build_wind_input(case.wind, wind_field_for(case, seed, min_length))
     p = pack_parameters(case, wind)
-    road_z, road_geom = road_arrays(road_for(case, seed))
+    road_z, road_geom = road_arrays(road_for(case, seed if road_seed is None else road_seed))
     s0 = static_equilibrium(p, road_z, road_geom, wind, lateral_position=0.0)
     return p, road_z, road_geom, wind, s0
 
 
-def simulate(case: CaseConfig, seed: int | None = None, base_dir=None) -> RunResult:
+def simulate(case: CaseConfig, seed: int | None = None, base_dir=None, road_seed: int | None = None) -> RunResult:
     """Run one case: on the ground, or crossing the case's bridge (``coupling.crossing``).
 
     Parameters
@@ -145,13 +146,15 @@ def simulate(case: CaseConfig, seed: int | None = None, base_dir=None) -> RunRes
         Seed of the point's random streams; the case's ``seed`` by default.
     base_dir : path, optional
         Folder that relative bridge-file paths are taken from (the config's folder).
+    road_seed : int, optional
+        Seed of the road alone (a fragility sweep keeps one road for all wind realisations).
     """
     seed = case.seed if seed is None else int(seed)
     if case.bridge is not None:
         from ..coupling.crossing import simulate_crossing
 
-        return simulate_crossing(case, seed, base_dir)
-    p, road_z, road_geom, wind, s0 = prepare(case, seed)
+        return simulate_crossing(case, seed, base_dir, road_seed=road_seed)
+    p, road_z, road_geom, wind, s0 = prepare(case, seed, road_seed=road_seed)
     dt = case.simulation.time_step
     n_steps = int(round(case.end_time() / dt))
     out, _ = integrate_vehicle(s0, p, road_z, road_geom, wind.field_u, wind.field_w, wind.field_geom, n_steps, dt)

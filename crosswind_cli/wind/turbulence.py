@@ -115,10 +115,15 @@ def generate_field(cfg: TurbulenceConfig, mean_speed: float, length: float, dura
             return lumley_panofsky(n, z, U, u_star, form)
 
         jobs.append((spec_w, rng_w))
-    with ThreadPoolExecutor(max_workers=len(jobs)) as pool:
-        futures = [pool.submit(_component, spec, n_points, n_freq, d_omega, decay, spacing, n_samples, rng)
-                   for spec, rng in jobs]
-        comps = [f.result() for f in futures]
+    if threading.current_thread() is threading.main_thread():
+        # a field on its own: u and w in two threads
+        with ThreadPoolExecutor(max_workers=len(jobs)) as pool:
+            futures = [pool.submit(_component, spec, n_points, n_freq, d_omega, decay, spacing, n_samples, rng)
+                       for spec, rng in jobs]
+            comps = [f.result() for f in futures]
+    else:
+        # inside a sweep's worker thread the points already fill the cores: no nested pool
+        comps = [_component(spec, n_points, n_freq, d_omega, decay, spacing, n_samples, rng) for spec, rng in jobs]
     u = comps[0]
     w = comps[1] if len(comps) > 1 else np.zeros_like(u)
     x = np.arange(n_points) * spacing

@@ -6,8 +6,8 @@ from __future__ import annotations
 
 import pytest
 
-from crosswind_cli.study.runner import study_result
 from tests.conftest import STUDIES
+from tests.conftest import cached_study_result as study_result
 
 
 def _finding(result, start: str):

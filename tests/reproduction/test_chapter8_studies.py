@@ -5,8 +5,8 @@ from __future__ import annotations
 
 import pytest
 
-from crosswind_cli.study.runner import study_result
 from tests.conftest import STUDIES
+from tests.conftest import cached_study_result as study_result
 from tests.reproduction.test_chapter4_studies import _comparison, _finding
 
 

@@ -49,7 +49,7 @@ def _critical_raw(criteria=("overturning",), start="20 km/h", stop="150 km/h", s
 def _fake_runner(rule):
     """Replace the simulation: metrics from a rule of (gust, speed_kmh)."""
 
-    def run_points(points, jobs=None, progress=None, backend="threads"):
+    def run_points(points, jobs=None, progress=None, backend="threads", **_):
         out = []
         for pt in points:
             values = dict(pt.values)

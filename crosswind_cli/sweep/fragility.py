@@ -1,0 +1,151 @@
+"""Monte Carlo accident fragility (thesis 9.2, point 4): the probability of each accident
+against the mean wind speed, from N turbulent realisations per wind and vehicle speed.
+
+For every (vehicle speed, wind speed) the k accidents among n realisations give p = k / n
+with a Clopper-Pearson interval (exact binomial). Per vehicle speed and criterion a
+lognormal fragility curve P(U) = Phi(ln(U / theta) / beta) is fitted by maximum likelihood
+on the binomial counts (the usual method for fragility functions from simulations, e.g.
+Baker 2015, Earthquake Spectra 31), giving the median theta and the dispersion beta, and
+the wind speed at which P reaches a chosen level: U_p = theta exp(beta Phi^-1(p)).
+
+A realisation's point id is ``vehicle.speed=..;<wind path>=..;realisation=r``; its wind
+seed derives from the case seed and that id, so results do not depend on workers, order or
+sharding. The road is the case's own (one realisation for all) unless ``vary_road``.
+"""
+
+from __future__ import annotations
+
+import math
+from typing import Any
+
+import numpy as np
+
+from ..config.loading import ConfigError
+from ..config.models import CaseConfig, FragilitySweep
+from .points import Point, make_point, parameter_values
+from .seeds import point_seed
+
+
+def plan_fragility(case: CaseConfig, raw: dict[str, Any], where: str, base_dir) -> list[Point]:
+    """Every realisation's point, in the order (vehicle speed, wind speed, realisation)."""
+    sweep = case.sweep
+    assert isinstance(sweep, FragilitySweep)
+    if sweep.wind.path == "vehicle.speed":
+        raise ConfigError(f"{where}: sweep.wind.path: the wind parameter cannot be vehicle.speed")
+    winds = parameter_values(sweep.wind, f"{where}: sweep.wind")
+    points = []
+    for v in sweep.vehicle_speeds:
+        for w in winds:
+            base = make_point(raw, (("vehicle.speed", float(v)), (sweep.wind.path, w)), where, base_dir, case.seed,
+                              "common")
+            for r in range(sweep.realisations):
+                values = (*base.values, ("realisation", r))
+                seed = point_seed(case.seed, f"{base.id};realisation={r}")
+                points.append(Point(values=values, case=base.case, seed=seed, base_dir=base_dir,
+                                    road_seed=None if sweep.vary_road else case.seed))
+    return points
+
+
+def clopper_pearson(k: np.ndarray, n: int, confidence: float) -> tuple[np.ndarray, np.ndarray]:
+    """Exact binomial interval of k successes in n trials [-]."""
+    from scipy.stats import beta
+
+    k = np.asarray(k, dtype=float)
+    a = 1.0 - confidence
+    lo = np.where(k > 0, beta.ppf(a / 2, np.maximum(k, 1e-300), n - k + 1), 0.0)
+    hi = np.where(k < n, beta.ppf(1 - a / 2, k + 1, np.maximum(n - k, 1e-300)), 1.0)
+    return lo, hi
+
+
+def fit_lognormal(x: np.ndarray, k: np.ndarray, n: int) -> tuple[float, float, str]:
+    """Maximum-likelihood lognormal fragility (theta, beta, status) of k failures in n trials
+    at intensities x (positive). Status: 'fitted', 'no_failures', 'all_fail'."""
+    from scipy.optimize import minimize
+    from scipy.stats import norm
+
+    x = np.asarray(x, dtype=float)
+    k = np.asarray(k, dtype=float)
+    keep = x > 0
+    x, k = x[keep], k[keep]
+    if k.sum() == 0:
+        return math.nan, math.nan, "no_failures"
+    if np.all(k == n):
+        return math.nan, math.nan, "all_fail"
+    lx = np.log(x)
+
+    def nll(par):
+        mu, lb = par
+        z = (lx - mu) / math.exp(lb)
+        ll = k * norm.logcdf(z) + (n - k) * norm.logsf(z)
+        return -float(ll.sum())
+
+    p = k / n
+    mid = lx[int(np.argmin(np.abs(p - 0.5)))]
+    best = None
+    for lb0 in (math.log(0.1), math.log(0.3), math.log(1.0)):
+        r = minimize(nll, x0=[mid, lb0], method="Nelder-Mead", options={"xatol": 1e-10, "fatol": 1e-12,
+                                                                        "maxiter": 4000})
+        if best is None or r.fun < best.fun:
+            best = r
+    mu, lb = best.x
+    return float(math.exp(mu)), float(math.exp(lb)), "fitted"
+
+
+def aggregate(case: CaseConfig, points: list[Point], metrics: list[dict[str, Any]]) -> dict[str, Any]:
+    """The fragility table of a finished (or merged) fragility sweep."""
+    sweep = case.sweep
+    winds = [float(w) for w in parameter_values(sweep.wind, "sweep.wind")]
+    speeds = [float(v) for v in sweep.vehicle_speeds]
+    n = sweep.realisations
+    index = {(round(v, 9), round(w, 9)): (a, b) for a, v in enumerate(speeds) for b, w in enumerate(winds)}
+    out: dict[str, Any] = {"wind_path": sweep.wind.path, "winds": winds, "vehicle_speeds": speeds, "realisations": n,
+                           "confidence": sweep.confidence, "levels": list(sweep.probability_levels),
+                           "criteria": list(sweep.criteria)}
+    counts = {c: np.zeros((len(speeds), len(winds)), dtype=np.int64) for c in sweep.criteria}
+    seen = np.zeros((len(speeds), len(winds)), dtype=np.int64)
+    for pt, m in zip(points, metrics, strict=True):
+        vals = dict(pt.values)
+        a, b = index[(round(float(vals["vehicle.speed"]), 9), round(float(vals[sweep.wind.path]), 9))]
+        seen[a, b] += 1
+        for c in sweep.criteria:
+            counts[c][a, b] += bool(m[c])
+    if np.any(seen != n):
+        raise ValueError("a fragility table needs every realisation of every (vehicle, wind) pair")
+    from scipy.stats import norm
+
+    for c in sweep.criteria:
+        k = counts[c]
+        lo, hi = clopper_pearson(k, n, sweep.confidence)
+        med, bet, st = [], [], []
+        at = {lev: [] for lev in sweep.probability_levels}
+        for a in range(len(speeds)):
+            th, be, status = fit_lognormal(np.array(winds), k[a], n)
+            med.append(th)
+            bet.append(be)
+            st.append(status)
+            for lev in sweep.probability_levels:
+                at[lev].append(th * math.exp(be * norm.ppf(lev)) if status == "fitted" else math.nan)
+        out[c] = {"failures": k, "probability": k / n, "ci_low": lo, "ci_high": hi, "median": np.array(med),
+                  "beta": np.array(bet), "status": st, "wind_at": {lev: np.array(v) for lev, v in at.items()}}
+    return out
+
+
+def fragility_table(frag: dict[str, Any]) -> str:
+    """The table a traffic manager can act on: per vehicle speed and criterion, the median,
+    the dispersion and the wind speed at each probability level."""
+    from ..results.show import format_table
+
+    levels = frag["levels"]
+    headers = ["vehicle speed [km/h]", "criterion", "median [m/s]", "beta"] + [f"wind at P={lev:g} [m/s]"
+                                                                                 for lev in levels]
+    rows = []
+    for a, v in enumerate(frag["vehicle_speeds"]):
+        for c in frag["criteria"]:
+            f = frag[c]
+            if f["status"][a] != "fitted":
+                rows.append([v * 3.6, c, f["status"][a].replace("_", " "), "-"] + ["-"] * len(levels))
+                continue
+            rows.append([v * 3.6, c, f["median"][a], f["beta"][a]] + [f["wind_at"][lev][a] for lev in levels])
+    note = (f"lognormal fragility from {frag['realisations']} turbulent realisations per point, "
+            f"{frag['wind_path']} {', '.join(f'{w:g}' for w in frag['winds'])}")
+    return note + "\n" + format_table(headers, rows)

@@ -1,0 +1,48 @@
+title: "Monte Carlo accident fragility of the lorry passing a tower at 60, 80 and 100 km/h"
+thesis_section: "9.2 (point 4), 8.6"
+analysis: fragility
+purpose: |
+  `configs/fragility_tower.yaml`: the practical method of 8.6.3 (the tower on open ground,
+  the reconstructed shielding, driver (0.2, 0.7), Class B in plane) under turbulent
+  crosswind of 6 to 20 m/s mean, at 60, 80 and 100 km/h, 40 wind realisations per point;
+  the probability of course deviation and overturning within 3 tower widths of the tower
+  with 95 % Clopper-Pearson intervals, maximum-likelihood lognormal fragility curves, and
+  the mean wind speed at which each probability reaches 10 % and 50 %.
+config:
+  seed: 20140101
+  simulation: {time_step: 0.001, distance: 290.0, stop_after_window: true}
+  vehicle: {source: two_axle_lorry, speed: 80 km/h}
+  driver: {enabled: true, lambda1: 0.2, lambda2: 0.7, reaction_time: 0.25}
+  road: {kind: plane, roughness_class: B, length: 512.0}
+  wind:
+    from_side: right
+    mean_speed: 15.0
+    ramp_time: 3.0
+    gust: null
+    turbulence: {}
+  aerodynamics: {vehicle: deck}
+  towers:
+    positions: [250.0]
+    width: 10.0
+    shielding: thesis_tower
+    window_widths: 3.0
+  assessment: {window: towers}
+  sweep:
+    kind: fragility
+    wind:
+      path: wind.mean_speed
+      values: [6, 8, 10, 12, 14, 16, 18, 20]
+    vehicle_speeds: [60 km/h, 80 km/h, 100 km/h]
+    realisations: 40
+    criteria: [overturning, course_deviation]
+    confidence: 0.95
+    probability_levels: [0.1, 0.5]
+thesis: {}
+discussion: |
+  The thesis recommends this probabilistic assessment (9.2) but does not perform it; the
+  findings are the trends the deterministic studies imply. The course deviation includes
+  the proportional driver's steady lane offset under the mean wind (docs/assumptions.md,
+  "Towers"), which is why its probability rises steeply between 10 and 16 m/s. Overturning
+  within the window is rare below 20 m/s; its median at 100 km/h is an extrapolation of the
+  lognormal fit beyond the winds simulated. 40 realisations give intervals of about
+  +-0.15 at p = 0.5.
