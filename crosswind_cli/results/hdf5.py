@@ -66,22 +66,28 @@ def write_table(group: h5py.Group, columns: Mapping[str, tuple[Any, str]], order
 def read_results(path: Path | str) -> dict[str, Any]:
     """Everything a cw file holds as plain Python: attributes and groups of arrays."""
     out: dict[str, Any] = {"attrs": {}, "groups": {}}
+
+    def read_group(gname: str, group: h5py.Group) -> None:
+        cols = list(group.attrs.get("columns", list(group.keys())))
+        data = {}
+        for name in cols:
+            if name not in group or not isinstance(group[name], h5py.Dataset):
+                continue
+            ds = group[name]
+            arr = ds[()]
+            if ds.dtype.kind == "O" or h5py.check_string_dtype(ds.dtype) is not None:
+                arr = np.asarray([x.decode() if isinstance(x, bytes) else x for x in np.atleast_1d(arr)])
+            data[name] = {"data": arr, "units": _plain(ds.attrs.get("units", ""))}
+        out["groups"][gname] = {"attrs": {k: _plain(v) for k, v in group.attrs.items()}, "datasets": data}
+        for name, sub in group.items():  # nested groups (e.g. /fragility/<criterion>) as "parent/name"
+            if isinstance(sub, h5py.Group):
+                read_group(f"{gname}/{name}", sub)
+
     with h5py.File(path, "r") as f:
         out["attrs"] = {k: _plain(v) for k, v in f.attrs.items()}
         for gname, group in f.items():
-            if not isinstance(group, h5py.Group):
-                continue
-            cols = list(group.attrs.get("columns", list(group.keys())))
-            data = {}
-            for name in cols:
-                if name not in group:
-                    continue
-                ds = group[name]
-                arr = ds[()]
-                if ds.dtype.kind == "O" or h5py.check_string_dtype(ds.dtype) is not None:
-                    arr = np.asarray([x.decode() if isinstance(x, bytes) else x for x in np.atleast_1d(arr)])
-                data[name] = {"data": arr, "units": _plain(ds.attrs.get("units", ""))}
-            out["groups"][gname] = {"attrs": {k: _plain(v) for k, v in group.attrs.items()}, "datasets": data}
+            if isinstance(group, h5py.Group):
+                read_group(gname, group)
     return out
 
 

@@ -96,6 +96,10 @@ def test_fragility_shards_merge_to_the_single_run(tmp_path):
         assert k.shape == (1, 2) and np.all((0 <= p) & (p <= 1))
         assert np.all(g["ci_low"][()] <= p) and np.all(p <= g["ci_high"][()])
         assert len(set(f["points/seed"][()])) == 12  # a seed per realisation, from the point ids
+    for args in (["show", str(ref)], ["show", str(ref), "--json"], ["plot", str(ref), "-o", str(tmp_path / "fig")]):
+        res = CliRunner().invoke(app, args)
+        assert res.exit_code == 0, res.output
+    assert (tmp_path / "fig" / "fragility.png").stat().st_size > 10_000
 
 
 def test_merge_refuses_mixed_missing_and_duplicated_shards(tmp_path):
