@@ -239,6 +239,7 @@ def integrate_crossing(s0, p, road_z, road_geom, wind_u, wind_w, wind_geom, deck
     win1_all = np.empty((max_win, N_WINDOW_COLS))
     scratch_all = np.empty((max_win, N_WINDOW_COLS))
     speed = p[P_SPEED]
+    none = np.empty(0)
 
     # t = 0: record the vehicle and the bridge
     lo, hi = 0, 0
@@ -289,7 +290,7 @@ def integrate_crossing(s0, p, road_z, road_geom, wind_u, wind_w, wind_geom, deck
             for j in range(N_STATE):
                 trial[j] = s[j]
             rk4_step(n, dt, trial, p, road_z, road_geom, wind_u, wind_w, wind_geom, wxs, win0, win1, deck_geom, out,
-                     k1, k2, k3, k4, tmp, scratch)
+                     k1, k2, k3, k4, tmp, scratch, none)
             record_state(n + 1, dt, trial, p, road_z, road_geom, wind_u, wind_w, wind_geom, wxs, win1, deck_geom,
                          out, k1)
             tyre_modal_forces(deck_x, phi, out[n + 1], deck_geom, buf, fv)

@@ -167,8 +167,14 @@ def run_points(
             progress(1)
 
     if backend != "dask" and (n_jobs == 1 or len(todo) <= 1):
-        for k in todo:
-            done(k, evaluate_point(points[k]))
+        from ..wind.turbulence import _IN_SWEEP
+
+        token = _IN_SWEEP.set(True)  # one job, one core: no threads inside a point either
+        try:
+            for k in todo:
+                done(k, evaluate_point(points[k]))
+        finally:
+            _IN_SWEEP.reset(token)
         return out  # type: ignore[return-value]
     if backend == "dask":
         from joblib import parallel_backend

@@ -371,7 +371,8 @@ def vehicle_rhs(t, s, steer, p, road_z, road_geom, wind_u, wind_w, wind_geom, de
     ure2 = uxe * uxe + uye * uye + uze * uze
     ure = math.sqrt(ure2)
     lat = math.sqrt(uye * uye + uze * uze)
-    on_deck = deck_geom[D_ON] > 0.0 and 0.0 <= X - deck_geom[D_X0] <= deck_geom[D_LENGTH]
+    has_deck = deck_geom[D_ON] > 0.0
+    on_deck = has_deck and 0.0 <= X - deck_geom[D_X0] <= deck_geom[D_LENGTH]
     cb = P_COEF
     db = P_DCOEF
     yb = P_YAW_MIN
@@ -379,7 +380,8 @@ def vehicle_rhs(t, s, steer, p, road_z, road_geom, wind_u, wind_w, wind_geom, de
         cb = P_DECK_COEF
         db = P_DECK_DCOEF
         yb = P_DECK_YAW_MIN
-    alpha = math.atan2(lat, -uxe) * p[yb + 2]  # yaw (4.39), in the table's unit
+    yaw_rad = math.atan2(lat, -uxe)
+    alpha = yaw_rad * p[yb + 2]  # yaw (4.39), in the table's unit
     if alpha < p[yb]:
         alpha = p[yb]
     elif alpha > p[yb + 1]:
@@ -397,12 +399,15 @@ def vehicle_rhs(t, s, steer, p, road_z, road_geom, wind_u, wind_w, wind_geom, de
     cY = _poly(p, cb, C_Y, alpha) - p[cb + 4 * C_Y] + _poly(p, db, C_Y, alpha) * beta
     cR = _poly(p, cb, C_R, alpha) - p[cb + 4 * C_R] + _poly(p, db, C_R, alpha) * beta
     # passing a tower (8.4, 8.5): C_it = C_i SR_i(alpha_w, z_vt)
-    zvt, sr_s, sr_l, sr_p, sr_y, sr_r = tower_shielding(p, P_TOWERS, X, math.degrees(math.atan2(lat, -uxe)))
-    cS *= sr_s
-    cL *= sr_l
-    cP *= sr_p
-    cY *= sr_y
-    cR *= sr_r
+    zvt = math.nan
+    sr_s = sr_l = sr_p = sr_y = sr_r = 1.0
+    if p[P_TOWERS] > 0.0:
+        zvt, sr_s, sr_l, sr_p, sr_y, sr_r = tower_shielding(p, P_TOWERS, X, yaw_rad * 57.29577951308232)
+        cS *= sr_s
+        cL *= sr_l
+        cP *= sr_p
+        cY *= sr_y
+        cR *= sr_r
     Fy = q * cS * side
     Fz = q * cL
     Mx = qL * cR * side
@@ -496,7 +501,7 @@ def vehicle_rhs(t, s, steer, p, road_z, road_geom, wind_u, wind_w, wind_geom, de
         vdy = 0.0
         vdz = 0.0
         wheel_on_deck = False
-        if deck_geom[D_ON] > 0.0:
+        if has_deck:
             wheel_on_deck, zb, zbx, zby, ht, vdy = deck_surface(
                 deck_wx, deck_win, Xw - deck_geom[D_X0], Yw + deck_geom[D_LANE_Y], deck_geom[D_SURFACE_DZ])
             if wheel_on_deck:
@@ -551,9 +556,13 @@ def vehicle_rhs(t, s, steer, p, road_z, road_geom, wind_u, wind_w, wind_geom, de
         else:
             xx, xy, xz, yx, yy, yz, zy, zz = r_xx, r_xy, r_xz, r_yx, r_yy, r_yz, r_zy, r_zz
         # velocity relative to the contact point (6.8, 6.9): less the deck's, in body axes
-        rvx = vwx - (t01 * vdy + t02 * vdz)
-        rvy = vwy - (t11 * vdy + t12 * vdz)
-        rvz = vwz - (t21 * vdy + t22 * vdz)
+        rvx = vwx
+        rvy = vwy
+        rvz = vwz
+        if wheel_on_deck:
+            rvx -= t01 * vdy + t02 * vdz
+            rvy -= t11 * vdy + t12 * vdz
+            rvz -= t21 * vdy + t22 * vdz
         vxs = rvx * xx + rvy * xy + rvz * xz
         vys = rvx * yx + rvy * yy + rvz * yz
         if vxs < 0.1:
@@ -670,7 +679,7 @@ def _steer(p, out, n, frac, dt, s_stage):
     return (-p[P_LAMBDA1] * (y - p[P_TARGET_Y]) - p[P_LAMBDA2] * vy_e) / p[P_STEER_RATIO]
 
 
-@njit(cache=True, error_model="numpy")
+@njit(cache=True, error_model="numpy", inline="always")
 def _blend(win0, win1, frac, win):
     """The deck window at a fraction of the step: linear in time between its two ends."""
     for r in range(win.shape[0]):
@@ -678,18 +687,18 @@ def _blend(win0, win1, frac, win):
             win[r, c] = (1.0 - frac) * win0[r, c] + frac * win1[r, c]
 
 
-@njit(cache=True, error_model="numpy")
+@njit(cache=True, error_model="numpy", inline="always")
 def rk4_step(n, dt, s, p, road_z, road_geom, wind_u, wind_w, wind_geom, deck_wx, win0, win1, deck_geom, out,
-             k1, k2, k3, k4, tmp, win):
+             k1, k2, k3, k4, tmp, win, none):
     """Advance the state ``s`` in place from t = n dt to (n + 1) dt by one RK4 step.
 
     Stage 1 records the output channels of step n in ``out[n]`` (the driver's history).
     ``win0`` and ``win1`` are the deck window at the two ends of the step (zero rows on the
-    ground); the stages see it interpolated linearly in time (``win`` is scratch space).
+    ground); the stages see it interpolated linearly in time (``win`` is scratch space;
+    ``none`` an empty array, the stages' "record nothing").
     """
     t = n * dt
     half = 0.5 * dt
-    none = np.empty(0)
     _blend(win0, win1, 0.0, win)
     d1 = _steer(p, out, n, 0.0, dt, s)
     vehicle_rhs(t, s, d1, p, road_z, road_geom, wind_u, wind_w, wind_geom, deck_wx, win, deck_geom, k1, out[n])
@@ -757,8 +766,9 @@ def integrate_vehicle(s0, p, road_z, road_geom, wind_u, wind_w, wind_geom, n_ste
     deck_wx = np.zeros(0)
     win = np.zeros((0, N_WINDOW_COLS))
     deck_geom = np.zeros(N_DECK_GEOM)
+    none = np.empty(0)
     for n in range(n_steps):
         rk4_step(n, dt, s, p, road_z, road_geom, wind_u, wind_w, wind_geom, deck_wx, win, win, deck_geom, out,
-                 k1, k2, k3, k4, tmp, win)
+                 k1, k2, k3, k4, tmp, win, none)
     record_state(n_steps, dt, s, p, road_z, road_geom, wind_u, wind_w, wind_geom, deck_wx, win, deck_geom, out, k1)
     return out, s

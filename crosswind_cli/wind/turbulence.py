@@ -10,6 +10,7 @@ components are generated in two threads.
 
 from __future__ import annotations
 
+import contextvars
 import json
 import math
 import threading
@@ -115,7 +116,7 @@ def generate_field(cfg: TurbulenceConfig, mean_speed: float, length: float, dura
             return lumley_panofsky(n, z, U, u_star, form)
 
         jobs.append((spec_w, rng_w))
-    if threading.current_thread() is threading.main_thread():
+    if threading.current_thread() is threading.main_thread() and not _IN_SWEEP.get():
         # a field on its own: u and w in two threads
         with ThreadPoolExecutor(max_workers=len(jobs)) as pool:
             futures = [pool.submit(_component, spec, n_points, n_freq, d_omega, decay, spacing, n_samples, rng)
@@ -138,6 +139,10 @@ def generate_field(cfg: TurbulenceConfig, mean_speed: float, length: float, dura
     }
     return TurbulentField(x=x, t=t, u=u, w=w, mean_speed=mean_speed, u_star=u_star, height=z, attrs=attrs)
 
+
+_IN_SWEEP: contextvars.ContextVar[bool] = contextvars.ContextVar("cw_in_sweep", default=False)
+"""True while a sweep evaluates its points: each point's field is then generated in one
+thread (the points already fill the cores), so that one job uses one core."""
 
 _CACHE: OrderedDict[str, TurbulentField] = OrderedDict()
 _CACHE_SIZE = 2
