@@ -195,22 +195,24 @@ def crossing_seconds() -> tuple[float, float]:
     return time.perf_counter() - t0, float(r.iterations.mean())
 
 
-def sweep_speedup(n_points: int = 100) -> tuple[float, float, float]:
+def sweep_speedup(n_points: int = 100, backend: str = "threads") -> tuple[float, float, float]:
     """Warm wall time of a 100-point sweep (tower passages in turbulent wind) with 1 and 2
-    jobs, in-process (start-up excluded), and the speed-up."""
+    jobs, in-process (start-up excluded), and the speed-up (best of two repeats each)."""
     from crosswind_cli.config.loading import load_case
     from crosswind_cli.sweep.studies import run_sweep
 
     path = ROOT / "configs" / "fragility_tower.yaml"
     overrides = ["sweep.wind.values=[12]", "sweep.vehicle_speeds=[80 km/h]", f"sweep.realisations={n_points}"]
     case, raw = load_case(path, overrides)
-    run_sweep(case, raw, str(path), path.parent, jobs=2)  # warm: kernels, road
-    times = []
-    for jobs in (1, 2):
-        t0 = time.perf_counter()
-        run_sweep(case, raw, str(path), path.parent, jobs=jobs)
-        times.append(time.perf_counter() - t0)
-    return times[0], times[1], times[0] / times[1]
+    run_sweep(case, raw, str(path), path.parent, jobs=2, backend=backend)  # warm: kernels, road, workers
+    times = {1: [], 2: []}
+    for _ in range(2):
+        for jobs in (1, 2):
+            t0 = time.perf_counter()
+            run_sweep(case, raw, str(path), path.parent, jobs=jobs, backend=backend)
+            times[jobs].append(time.perf_counter() - t0)
+    t1, t2 = min(times[1]), min(times[2])
+    return t1, t2, t1 / t2
 
 
 def timed(cmd: list[str], env: dict | None = None) -> float:
@@ -257,9 +259,10 @@ def main() -> None:
         fig636 = timed(cmd)
     print(f"`cw sweep configs/comfort_bridge.yaml` (Figure 6.36 on the bridge, 9 crossings, all cores), warm: "
           f"{fig636:.1f} s")
-    t1, t2, speedup = sweep_speedup()
-    print(f"100-point sweep (tower passages, turbulent wind), in-process: 1 job {t1:.2f} s, 2 jobs {t2:.2f} s, "
-          f"speed-up {speedup:.2f}")
+    for backend in ("threads", "processes"):
+        t1, t2, speedup = sweep_speedup(backend=backend)
+        print(f"100-point sweep (tower passages, turbulent wind), in-process, {backend}: 1 job {t1:.2f} s, "
+              f"2 jobs {t2:.2f} s, speed-up {speedup:.2f}")
     with tempfile.TemporaryDirectory() as out:
         cmd = CW + ["sweep", "configs/fragility_tower.yaml", "-o", str(Path(out) / "f.h5"), "--no-progress",
                     "--set", "sweep.wind.values=[8, 10, 12, 14, 16]", "--set", "sweep.vehicle_speeds=[60 km/h, 100 km/h]",

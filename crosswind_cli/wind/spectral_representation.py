@@ -71,19 +71,58 @@ def simulate_field(
     diag = np.sqrt(np.maximum(1.0 - r * r, 0.0))
     diag[0] = 1.0  # G_j1 = C^(j-1)
     base = amplitude * np.exp(1j * phases)
-    coeff = np.zeros((n, n_freq), dtype=np.complex128)
     m = np.arange(1, n + 1)
     p = np.arange(n_samples)
     # exp(i m d_omega s_p / n) = exp(2 pi i m p / (n n_samples))
     shift = np.exp((2j * math.pi / (n * n_samples)) * np.outer(m, p))
     out = np.empty((n, n_samples))
-    for j in range(n):
-        coeff[:j] *= r[:j]  # G_{j+1,m} = C G_jm
-        coeff[j] = base[j] * diag[j]
-        lines = scipy.fft.ifft(coeff[: j + 1], n=n_samples, axis=1, workers=workers, overwrite_x=False)
-        _shifted_real_sum(lines, shift, float(n_samples), out[j])
+    # the rows G_jm B_m of all points j of a block in one inverse FFT (the GIL is held only
+    # per block, so that sweeps scale on threads); blocks bound the memory
+    max_rows = max(1, int(_BLOCK_ELEMENTS // n_samples))
+    state = np.zeros((n, n_freq), dtype=np.complex128)
+    j0 = 0
+    while j0 < n:
+        j1, rows = j0 + 1, j0 + 1
+        while j1 < n and rows + j1 + 1 <= max_rows:
+            rows += j1 + 1
+            j1 += 1
+        coeff = np.empty((rows, n_freq), dtype=np.complex128)
+        _triangular_rows(base, diag, r, j0, j1, state, coeff)
+        lines = scipy.fft.ifft(coeff, n=n_samples, axis=1, workers=workers, overwrite_x=True)
+        _block_sums(lines, shift, float(n_samples), j0, j1, out)
+        j0 = j1
     return out
 
+
+_BLOCK_ELEMENTS = 4_000_000
+"""Complex elements of one block of inverse FFTs (64 MB)."""
+
+
+@njit(cache=True, nogil=True)
+def _triangular_rows(base, diag, r, j0, j1, state, coeff):
+    """Rows (j, m), m <= j, j0 <= j < j1, of G_jm B_m = B_m d_m r^(j - m), by the recursion
+    G_{j+1,m} = r G_jm on ``state`` (which holds the rows of point j0 - 1 and is advanced)."""
+    n_freq = base.shape[1]
+    row = 0
+    for j in range(j0, j1):
+        for m in range(j):
+            for k in range(n_freq):
+                state[m, k] *= r[m, k]
+        for k in range(n_freq):
+            state[j, k] = base[j, k] * diag[j, k]
+        for m in range(j + 1):
+            for k in range(n_freq):
+                coeff[row, k] = state[m, k]
+            row += 1
+
+
+@njit(cache=True, nogil=True)
+def _block_sums(lines, shift, scale, j0, j1, out):
+    """out[j] = scale Re(sum_m lines[(j, m)] shift[m]) for the block's points."""
+    row = 0
+    for j in range(j0, j1):
+        _shifted_real_sum(lines[row : row + j + 1], shift, scale, out[j])
+        row += j + 1
 
 
 @njit(cache=True, nogil=True)

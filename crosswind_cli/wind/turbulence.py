@@ -116,14 +116,14 @@ def generate_field(cfg: TurbulenceConfig, mean_speed: float, length: float, dura
             return lumley_panofsky(n, z, U, u_star, form)
 
         jobs.append((spec_w, rng_w))
-    if threading.current_thread() is threading.main_thread() and not _IN_SWEEP.get():
-        # a field on its own: u and w in two threads
+    if not _IN_SWEEP.get():
+        # u and w in two threads (a sweep's points often wait for one common field)
         with ThreadPoolExecutor(max_workers=len(jobs)) as pool:
             futures = [pool.submit(_component, spec, n_points, n_freq, d_omega, decay, spacing, n_samples, rng)
                        for spec, rng in jobs]
             comps = [f.result() for f in futures]
     else:
-        # inside a sweep's worker thread the points already fill the cores: no nested pool
+        # a one-job sweep: one core
         comps = [_component(spec, n_points, n_freq, d_omega, decay, spacing, n_samples, rng) for spec, rng in jobs]
     u = comps[0]
     w = comps[1] if len(comps) > 1 else np.zeros_like(u)
@@ -141,8 +141,8 @@ def generate_field(cfg: TurbulenceConfig, mean_speed: float, length: float, dura
 
 
 _IN_SWEEP: contextvars.ContextVar[bool] = contextvars.ContextVar("cw_in_sweep", default=False)
-"""True while a sweep evaluates its points: each point's field is then generated in one
-thread (the points already fill the cores), so that one job uses one core."""
+"""True while a one-job sweep evaluates its points: each field is then generated in one
+thread, so that one job uses one core."""
 
 _CACHE: OrderedDict[str, TurbulentField] = OrderedDict()
 _CACHE_SIZE = 2
