@@ -587,7 +587,8 @@ def vehicle_rhs(t, s, steer, p, road_z, road_geom, wind_u, wind_w, wind_geom, de
             rec[O_FY + i] = Fys
             rec[O_ZW + i] = Zw
             rec[O_YW + i] = Yw
-            rec[O_XW + i] = Xw
+            if has_deck:
+                rec[O_XW + i] = Xw
             if wheel_on_deck:
                 # the tyre's force on the deck (6.28): minus the deck's force on the tyre, earth axes
                 zx = xy * yz - xz * yy
@@ -596,7 +597,7 @@ def vehicle_rhs(t, s, steer, p, road_z, road_geom, wind_u, wind_w, wind_geom, de
                 fbz_t = N * zz + Fys * yz
                 rec[O_DECK_FY + i] = -(t01 * fbx + t11 * fby_t + t21 * fbz_t)
                 rec[O_DECK_FZ + i] = -(t02 * fbx + t12 * fby_t + t22 * fbz_t)
-            else:
+            elif has_deck:
                 rec[O_DECK_FY + i] = 0.0
                 rec[O_DECK_FZ + i] = 0.0
 
@@ -614,18 +615,21 @@ def vehicle_rhs(t, s, steer, p, road_z, road_geom, wind_u, wind_w, wind_geom, de
         rec[O_WIND_Y] = UY
         rec[O_U_REL] = ure
         rec[O_YAW_WIND] = alpha
-        rec[O_ON_DECK] = 1.0 if on_deck else 0.0
-        rec[O_SR + C_S] = sr_s
-        rec[O_SR + C_L] = sr_l
-        rec[O_SR + C_P] = sr_p
-        rec[O_SR + C_Y] = sr_y
-        rec[O_SR + C_R] = sr_r
-        rec[O_ZVT] = zvt
-        zc = 0.0
-        if on_deck:
-            _, zc, _, _, _, _ = deck_surface(deck_wx, deck_win, X - deck_geom[D_X0], Y + deck_geom[D_LANE_Y],
-                                             deck_geom[D_SURFACE_DZ])
-        rec[O_DECK_Z] = zc
+        # the deck's and the towers' channels only where there are any (the rest stay zero)
+        if p[P_TOWERS] > 0.0:
+            rec[O_SR + C_S] = sr_s
+            rec[O_SR + C_L] = sr_l
+            rec[O_SR + C_P] = sr_p
+            rec[O_SR + C_Y] = sr_y
+            rec[O_SR + C_R] = sr_r
+            rec[O_ZVT] = zvt
+        if has_deck:
+            rec[O_ON_DECK] = 1.0 if on_deck else 0.0
+            zc = 0.0
+            if on_deck:
+                _, zc, _, _, _, _ = deck_surface(deck_wx, deck_win, X - deck_geom[D_X0], Y + deck_geom[D_LANE_Y],
+                                                 deck_geom[D_SURFACE_DZ])
+            rec[O_DECK_Z] = zc
         # seat acceleration: a_cg + dw x r_s + w x (w x r_s), body axes
         sx = p[P_SEAT]
         sy = p[P_SEAT + 1]

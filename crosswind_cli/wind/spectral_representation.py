@@ -86,9 +86,14 @@ def simulate_field(
         while j1 < n and rows + j1 + 1 <= max_rows:
             rows += j1 + 1
             j1 += 1
-        coeff = np.empty((rows, n_freq), dtype=np.complex128)
-        _triangular_rows(base, diag, r, j0, j1, state, coeff)
-        lines = scipy.fft.ifft(coeff, n=n_samples, axis=1, workers=workers, overwrite_x=True)
+        if j1 == j0 + 1:  # a block of one point (long records): transform the state's rows in place
+            state[:j0] *= r[:j0]  # G_{j+1,m} = C G_jm
+            state[j0] = base[j0] * diag[j0]
+            lines = scipy.fft.ifft(state[: j0 + 1], n=n_samples, axis=1, workers=workers, overwrite_x=False)
+        else:
+            coeff = np.empty((rows, n_freq), dtype=np.complex128)
+            _triangular_rows(base, diag, r, j0, j1, state, coeff)
+            lines = scipy.fft.ifft(coeff, n=n_samples, axis=1, workers=workers, overwrite_x=True)
         _block_sums(lines, shift, float(n_samples), j0, j1, out)
         j0 = j1
     return out
@@ -99,17 +104,23 @@ _BLOCK_ELEMENTS = 4_000_000
 
 
 @njit(cache=True, nogil=True)
+def _advance_state(base, diag, r, j, state):
+    """state rows 0..j become G_jm B_m: the earlier rows times r, row j = B_j d_j."""
+    for m in range(j):
+        for k in range(base.shape[1]):
+            state[m, k] *= r[m, k]
+    for k in range(base.shape[1]):
+        state[j, k] = base[j, k] * diag[j, k]
+
+
+@njit(cache=True, nogil=True)
 def _triangular_rows(base, diag, r, j0, j1, state, coeff):
     """Rows (j, m), m <= j, j0 <= j < j1, of G_jm B_m = B_m d_m r^(j - m), by the recursion
     G_{j+1,m} = r G_jm on ``state`` (which holds the rows of point j0 - 1 and is advanced)."""
     n_freq = base.shape[1]
     row = 0
     for j in range(j0, j1):
-        for m in range(j):
-            for k in range(n_freq):
-                state[m, k] *= r[m, k]
-        for k in range(n_freq):
-            state[j, k] = base[j, k] * diag[j, k]
+        _advance_state(base, diag, r, j, state)
         for m in range(j + 1):
             for k in range(n_freq):
                 coeff[row, k] = state[m, k]
