@@ -183,7 +183,7 @@ def run_points(
         parallel = Parallel(n_jobs=-1, return_as="generator", batch_size="auto")
     else:
         context = contextlib.nullcontext()
-        parallel = Parallel(n_jobs=n_jobs, return_as="generator", batch_size="auto",
+        parallel = Parallel(n_jobs=n_jobs, return_as="generator", batch_size=1,
                             prefer="threads" if backend == "threads" else "processes")
     with context:
         for k, res in zip(todo, parallel(delayed(evaluate_point)(points[k]) for k in todo), strict=True):

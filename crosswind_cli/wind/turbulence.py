@@ -116,14 +116,14 @@ def generate_field(cfg: TurbulenceConfig, mean_speed: float, length: float, dura
             return lumley_panofsky(n, z, U, u_star, form)
 
         jobs.append((spec_w, rng_w))
-    if not _IN_SWEEP.get():
-        # u and w in two threads (a sweep's points often wait for one common field)
+    if not _IN_SWEEP.get() and n_points * n_samples >= PARALLEL_FIELD_SIZE:
+        # a large field: u and w in two threads (a sweep's points may all wait for one common
+        # field); small ones stay in the caller's thread, which a sweep already runs in parallel
         with ThreadPoolExecutor(max_workers=len(jobs)) as pool:
             futures = [pool.submit(_component, spec, n_points, n_freq, d_omega, decay, spacing, n_samples, rng)
                        for spec, rng in jobs]
             comps = [f.result() for f in futures]
     else:
-        # a one-job sweep: one core
         comps = [_component(spec, n_points, n_freq, d_omega, decay, spacing, n_samples, rng) for spec, rng in jobs]
     u = comps[0]
     w = comps[1] if len(comps) > 1 else np.zeros_like(u)
@@ -139,6 +139,9 @@ def generate_field(cfg: TurbulenceConfig, mean_speed: float, length: float, dura
     }
     return TurbulentField(x=x, t=t, u=u, w=w, mean_speed=mean_speed, u_star=u_star, height=z, attrs=attrs)
 
+
+PARALLEL_FIELD_SIZE = 200_000
+"""Points x samples from which u and w are generated in two threads."""
 
 _IN_SWEEP: contextvars.ContextVar[bool] = contextvars.ContextVar("cw_in_sweep", default=False)
 """True while a one-job sweep evaluates its points: each field is then generated in one
