@@ -32,6 +32,17 @@ def vehicle_wind_angle(wind_speed: float, vehicle_speed: float) -> float:
     return math.degrees(math.atan2(abs(wind_speed), abs(vehicle_speed)))
 
 
+def segment_factors(alpha_wv_deg: float, vehicle_length: float, table: dict | None = None):
+    """The influence factors of every segment at a vehicle-wind angle: (R, segment length,
+    first segment number), R of shape (3, n_segments) for drag, lift and moment [-, m, -]."""
+    tab = table or influence_table()
+    lo, hi = tab.get("yaw_range", [30.0, 90.0])
+    a = min(max(float(alpha_wv_deg), lo), hi)
+    r = np.array([[c0 + c1 * a + c2 * a * a for c0, c1, c2 in tab[name]] for name in ("drag", "lift", "moment")])
+    seg = vehicle_length * float(tab.get("segment_length_in_vehicle_lengths", 1.0 / 3.0))
+    return r, seg, int(min(tab["segments"]))
+
+
 def influence_factors(x_nodes, x_vehicle: float, alpha_wv_deg: float, vehicle_length: float,
                       direction: float = 1.0, table: dict | None = None) -> dict[str, np.ndarray]:
     """R_D, R_L, R_M at deck positions ``x_nodes`` [m] for a vehicle centred at ``x_vehicle`` [m].
@@ -55,20 +66,13 @@ def influence_factors(x_nodes, x_vehicle: float, alpha_wv_deg: float, vehicle_le
     -------
     dict with keys 'drag', 'lift', 'moment' : ndarray like ``x_nodes`` [-]
     """
-    tab = table or influence_table()
-    lo, hi = tab.get("yaw_range", [30.0, 90.0])
-    a = min(max(float(alpha_wv_deg), lo), hi)
-    seg = vehicle_length * float(tab.get("segment_length_in_vehicle_lengths", 1.0 / 3.0))
+    r_seg, seg, j_min = segment_factors(alpha_wv_deg, vehicle_length, table)
     x = np.asarray(x_nodes, dtype=float)
     j = np.rint(direction * (x - x_vehicle) / seg).astype(int)
-    segments = np.asarray(tab["segments"], dtype=int)
-    j_min, j_max = int(segments.min()), int(segments.max())
-    inside = (j >= j_min) & (j <= j_max)
+    inside = (j >= j_min) & (j < j_min + r_seg.shape[1])
     out = {}
-    for name in ("drag", "lift", "moment"):
-        c = np.asarray(tab[name], dtype=float)  # (21, 3)
-        r_seg = c[:, 0] + c[:, 1] * a + c[:, 2] * a * a
+    for k, name in enumerate(("drag", "lift", "moment")):
         r = np.ones_like(x)
-        r[inside] = r_seg[j[inside] - j_min]
+        r[inside] = r_seg[k, j[inside] - j_min]
         out[name] = r
     return out

@@ -12,7 +12,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from ..aerodynamics.deck_influence import influence_table, vehicle_wind_angle
+from ..aerodynamics.deck_influence import segment_factors, vehicle_wind_angle
 from ..bridge.buffeting import BridgeRun, deck_wind_loads, modal_loads, modal_system, modes_for
 from ..config.loading import ConfigError, SimulationError
 from ..config.models import CaseConfig
@@ -42,9 +42,9 @@ def _check(case: CaseConfig, reach: float) -> None:
             f"bridge.time_step ({br.time_step:g} s) must equal simulation.time_step ({case.simulation.time_step:g} s) "
             "for a crossing: the vehicle and the bridge are iterated within every step"
         )
-    if case.wind.onset != 0.0:
-        raise ConfigError("wind.onset: a crossing needs the wind from t = 0 (the bridge starts in its static "
-                          "equilibrium under the mean wind); set 0")
+    if case.wind.onset != 0.0 or case.wind.ramp_time != 0.0:
+        raise ConfigError("wind.onset, wind.ramp_time: a crossing needs the full mean wind from t = 0 (the bridge "
+                          "starts in its static equilibrium under it, and the vehicle must see the same wind); set both 0")
     if br.crossing.approach_length < reach:
         raise ConfigError(
             f"bridge.crossing.approach_length: {br.crossing.approach_length:g} m is shorter than the vehicle's "
@@ -95,13 +95,8 @@ def simulate_crossing(case: CaseConfig, seed: int, base_dir=None, vehicle_acts_o
     v0 = np.zeros_like(q0)
     a0 = np.linalg.solve(system.Me, f_wind[0] - system.Ke @ q0)
 
-    table = influence_table()
-    alpha_wv = vehicle_wind_angle(case.wind.mean_speed, case.vehicle.speed)
-    lo, hi = table.get("yaw_range", [30.0, 90.0])
-    a = min(max(alpha_wv, lo), hi)
-    r_seg = np.array([[c0 + c1 * a + c2 * a * a for c0, c1, c2 in table[name]] for name in ("drag", "lift", "moment")])
-    seg_len = vp.reference_length * float(table.get("segment_length_in_vehicle_lengths", 1.0 / 3.0))
-    j_min = int(min(table["segments"]))
+    r_seg, seg_len, j_min = segment_factors(vehicle_wind_angle(case.wind.mean_speed, case.vehicle.speed),
+                                            vp.reference_length)
 
     mid = int(np.argmin(np.abs(deck_x - 0.5 * length)))
     phi_mid = np.ascontiguousarray(shapes[mid, 1:4, :])

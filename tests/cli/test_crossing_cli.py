@@ -45,7 +45,8 @@ def test_run_a_crossing_writes_history_bridge_and_modes(tmp_path):
         for name, unit in (("t", "s"), ("midspan_lateral", "m"), ("midspan_vertical", "m"), ("midspan_torsion", "rad")):
             assert g[name].attrs["units"] == unit
             assert g[name].shape == h["t"].shape
-        assert g.attrs["iterations_max"] >= 1
+        # the iterations recorded are the run's own: every step converged within the limit
+        assert 1.0 <= g.attrs["iterations_mean"] <= g.attrs["iterations_max"] <= 20
         assert np.min(g["midspan_vertical"][:]) < -1e-3  # the lorry's weight on a 40 m beam
         assert f["modes/frequency_hz"].shape == (10,)
         assert h["deck_vertical_under_vehicle"].attrs["units"] == "m"

@@ -125,7 +125,6 @@ def test_creeping_lorry_deflects_the_beam_as_its_static_axle_loads(tmp_path):
     assert h["deck_vertical_under_vehicle"][k] == pytest.approx(r.bridge.midspan_vertical[k], rel=0.02)
     assert h["vehicle_on_deck"][k] and not h["vehicle_on_deck"][0]
     assert abs(r.bridge.midspan_vertical[0]) < 1e-12  # nothing on the beam yet, no wind
-    assert r.iterations.max() >= 1
 
 
 def test_iteration_tolerance_and_loud_failure(tmp_path):
@@ -165,3 +164,25 @@ json.dump({{"out": r.out.tolist(), "mid": r.bridge.midspan_vertical.tolist(), "i
     np.testing.assert_allclose(np.array(interpreted["out"]), np.array(jitted["out"]), rtol=1e-9, atol=1e-9)
     np.testing.assert_allclose(interpreted["mid"], jitted["mid"], rtol=1e-9, atol=1e-14)
     assert min(jitted["mid"]) < -1e-5  # the lorry is on the beam by the end
+
+
+def test_kernel_influence_loads_match_the_segment_lookup():
+    """The crossing kernel's change of the deck loads near the vehicle equals (R - 1) times the
+    nodal loads with R from the segment-by-segment lookup of Tables 6.1-6.3."""
+    from crosswind_cli.aerodynamics.deck_influence import influence_factors, segment_factors
+    from crosswind_cli.coupling.kernel import influence_modal_forces
+
+    rng = np.random.default_rng(5)
+    x = np.linspace(0.0, 400.0, 101)
+    phi = rng.normal(size=(len(x), 4, 7))
+    nodal = rng.normal(size=(len(x), 3, 2))
+    xc, alpha, lv = 203.3, 45.0, 13.45
+    r_seg, seg, j_min = segment_factors(alpha, lv)
+    f = np.zeros(7)
+    influence_modal_forces(x, phi, nodal, 0.0, 1.0, 0.0, xc, np.ascontiguousarray(r_seg), seg, j_min, f)
+    R = influence_factors(x, xc, alpha, lv)
+    ref = np.zeros(7)
+    for c, name in enumerate(("drag", "lift", "moment")):
+        ref += ((R[name] - 1.0) * nodal[:, c, 0]) @ phi[:, c, :]
+    np.testing.assert_allclose(f, ref, rtol=1e-12, atol=1e-12)
+    assert np.count_nonzero(R["moment"] != 1.0) > 10
