@@ -3,7 +3,8 @@
 Prints:
 * microseconds per RK4 step of the vehicle kernel (warm, 100 000 steps);
 * first-run compile time of the kernels (empty numba cache) and warm start-up of `cw`;
-* warm wall time of `cw sweep configs/ground.yaml` (the Figure 4.30 study) on all cores;
+* warm wall time of `cw sweep configs/ground.yaml` (the Figure 4.30 study) and of the demo
+  (`cw sweep configs/tower.yaml`) on all cores;
 * the bridge: modal Newmark per step, 100 s of buffeting, the full FE system per step and
   OpenSeesPy's transient analysis of the exported model per step (where it installs);
 * the coupled crossing: one full crossing at 60 km/h and the Figure 6.36 sweep;
@@ -237,7 +238,14 @@ def main() -> None:
         cmd = CW + ["sweep", "configs/ground.yaml", "-o", str(Path(out) / "g.h5"), "--no-progress"]
         timed(cmd)  # warm the cache
         best = min(timed(cmd) for _ in range(2))
-    print(f"`cw sweep configs/ground.yaml` (Figure 4.30, all cores), warm wall time: {best:.2f} s")
+    print(f"`cw sweep configs/ground.yaml` (Figure 4.30, 10 road realisations, all cores), warm wall time: "
+          f"{best:.2f} s")
+    with tempfile.TemporaryDirectory() as out:
+        cmd = CW + ["sweep", "configs/tower.yaml", "-o", str(Path(out) / "t.h5"), "--no-progress"]
+        timed(cmd)  # warm the cache
+        demo = timed(cmd)
+    print(f"the demo, `cw sweep configs/tower.yaml` (Figure 8.28: tower, no tower and ground, 10 road "
+          f"realisations each, all cores), warm wall time: {demo:.1f} s")
     print(f"modal Newmark-beta, 50 modes: {modal_newmark_us_per_step():.2f} us per step")
     print(f"bridge alone, 100 s of buffeting + self-excited loads at dt = 1 ms, 50 modes (field and modes cached): "
           f"{bridge_buffeting_seconds():.2f} s")

@@ -7,7 +7,7 @@
 #   a wheel load at zero, lateral deviation > 0.5 m, |yaw| > 0.2 rad (thesis 4.6.1)
 seed: 20140101
 simulation:
-  time_step: 0.001          # s
+  time_step: 0.002          # s (studies/time_step_convergence.md: within 0.1 % of 0.001 s)
   duration: 10.0            # s
   stop_after_window: true   # the verdicts only look inside the gust window
 vehicle:
@@ -32,3 +32,4 @@ sweep:
   vehicle_speed: {start: 20 km/h, stop: 150 km/h, step: 5 km/h}
   resolution: 1 km/h
   criteria: [overturning, axle_overturning, wheel_unloading, course_deviation, rotation]
+  realisations: 30         # road realisations: median and 10-90 % band (studies/critical_realisations.md)

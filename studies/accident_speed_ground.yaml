@@ -10,7 +10,7 @@ purpose: |
   to 1 km/h. This is the config `configs/ground.yaml` that `make demo` runs.
 config:
   seed: 20140101
-  simulation: {time_step: 0.001, duration: 10.0, stop_after_window: true}
+  simulation: {time_step: 0.002, duration: 10.0, stop_after_window: true}
   vehicle: {source: two_axle_lorry, speed: 100 km/h}
   driver: {enabled: false}
   road: {kind: line, roughness_class: B}
@@ -23,11 +23,19 @@ config:
     vehicle_speed: {start: 20 km/h, stop: 150 km/h, step: 5 km/h}
     resolution: 1 km/h
     criteria: [overturning, axle_overturning, wheel_unloading, course_deviation, rotation]
+    realisations: 30
 thesis: {}
 discussion: |
   Figure 4.30 is printed as a plot only, so its curves cannot be compared number by number;
-  the thesis's findings about it are checked instead. The accident speeds here are for one
-  realisation of the Class B road: near a threshold a bump under an unloaded wheel can
-  decide the verdict, which is why some criteria are not monotone in vehicle speed (the
-  table marks them). Rotation (0.2 rad of yaw within 0.5 s) does not occur in the range,
-  consistent with the thesis reporting only overturning and course deviation.
+  the thesis's findings about it are checked instead, on the medians of thirty road
+  realisations (each its own accident-speed search; the band in brackets is their 10-90 %
+  range). One realisation of the Class B road decided a verdict near its threshold: at a
+  30 m/s gust overturning failed at 40 km/h, passed from 45 to 60 and failed again from
+  65 km/h. Across realisations the axle and wheel criteria, whose thresholds a bump under
+  one wheel crosses, have bands of 20-50 km/h; overturning and course deviation, which
+  integrate the gust's push, are narrow. The '*' still marks rows where some realisation's
+  grid passes again above its first failure. There is no wind before the gust, so the
+  course deviation measured from the window's entry is the thesis's (the lateral position
+  at the gust's onset is the lane centre within millimetres). Rotation (0.2 rad of yaw
+  within 0.5 s) does not occur in the range, consistent with the thesis reporting only
+  overturning and course deviation. The time step is 0.002 s (studies/time_step_convergence.md).

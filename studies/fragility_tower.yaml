@@ -40,9 +40,11 @@ config:
 thesis: {}
 discussion: |
   The thesis recommends this probabilistic assessment (9.2) but does not perform it; the
-  findings are the trends the deterministic studies imply. The course deviation includes
-  the proportional driver's steady lane offset under the mean wind (docs/assumptions.md,
-  "Towers"), which is why its probability rises steeply between 10 and 16 m/s. Overturning
-  within the window is rare below 20 m/s; its median at 100 km/h is an extrapolation of the
-  lognormal fit beyond the winds simulated. 40 realisations give intervals of about
-  +-0.15 at p = 0.5.
+  findings are the trends the deterministic studies imply. The course deviation is now
+  measured from the cg's position on entering the tower's window, so the proportional
+  driver's steady lane offset under the mean wind no longer counts as a deviation; a
+  realisation in which the lorry leaves its lane before the tower is counted apart (the
+  table's 'lost'), so the probabilities are those of an accident given that the lorry reaches
+  the tower in its lane. Overturning within the window is rare below 20 m/s; a median beyond
+  the winds simulated is an extrapolation of the lognormal fit. 40 realisations give
+  intervals of about +-0.15 at p = 0.5.

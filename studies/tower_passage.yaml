@@ -35,13 +35,17 @@ thesis:
   methods_agree_within: 0.15
 discussion: |
   The shielding ratios are cw's reconstruction from Table 7.5 (docs/assumptions.md,
-  "Towers"); the wind realisation is cw's, not the thesis's, so the winds at the towers and
-  the accident gust speed differ by the luck of the draw (the thesis's 15.9 and 19.22 m/s
-  at its towers, 23.36 m/s at its accident). Under this wind the lorry's lateral position
-  wanders by more than 0.5 m away from the towers too: the thesis's driver model (4.52)
-  is proportional, so a mean side force leaves a steady offset of the lane (about 0.5 m at
-  15 m/s mean for cw's driver, with the steering ratio of 20 from
-  studies/driver_calibration.md), and the turbulence adds to it. The tower's shielding
+  "Towers"); the wind realisation is cw's, not the thesis's, so the winds at the towers
+  differ by the luck of the draw (the thesis's 15.9 and 19.22 m/s at its towers). Under
+  this wind the lorry's lateral position wanders by more than 0.5 m away from the towers
+  too: the thesis's driver model (4.52) is proportional, so a mean side force leaves a
+  steady offset of the lane (about 0.5 m at 15 m/s mean for cw's driver, with the steering
+  ratio of 20 from studies/driver_calibration.md), and the turbulence adds to it. The
+  course deviation is measured from the lorry's position on entering each tower's window
+  (docs/assumptions.md): in cw's realisation the lorry deviates by less than 0.5 m within
+  either window, so there is no accident and no accident gust speed to set against the
+  thesis's 23.36 m/s (before that definition the steady offset alone made a "deviation" at
+  14.05 m/s). The tower's shielding
   then moves the lorry further upwind as the side force drops behind the tower, and back
   as it returns. The thesis's single realisation put its strongest wind at the right tower;
   cw's does not, so the "right tower" findings are not expected to hold, and the steady-wind

@@ -102,3 +102,15 @@ def assess_comfort(t, distance, seat_ay, seat_az, steer, cfg: ComfortConfig) -> 
         spectrum_az=spec_z[keep],
         spectrum_steer=spec_s[keep],
     )
+
+
+def comfort_not_evaluated(status: str) -> ComfortResult:
+    """The comfort of a run that did not keep its lane to the end, or failed: not a ride
+    comfort at all (NaN values; the category says why)."""
+    nan = float("nan")
+    empty = np.zeros(0)
+    return ComfortResult(
+        a_wy=nan, a_wz=nan, a_v=nan, category=f"not evaluated: {status}", window_time=(nan, nan),
+        window_distance=(nan, nan), band_centres=empty, band_rms_y=empty, band_rms_z=empty, spectrum_f=empty,
+        spectrum_ay=empty, spectrum_az=empty, spectrum_steer=empty,
+    )

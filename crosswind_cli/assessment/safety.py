@@ -2,11 +2,15 @@
 
 * load transfer ratios LTR_f, LTR_r of the axles (4.53, Cheli et al. 2006) and LTR_v of
   the whole vehicle (4.54);
-* within the assessment window: max |LTR_v|, |LTR_f|, |LTR_r|, the maximum lateral
-  displacement of the body from its lane, max |yaw|, the first time each criterion is
-  exceeded, and the verdicts overturning (|LTR_v| > 0.9), axle overturning (|LTR_f| or
-  |LTR_r| > 0.9), wheel unloading (a wheel's normal force reaches zero), course deviation
-  (> 0.5 m) and rotation (|yaw| > 0.2 rad), after Baker (1986).
+* within the assessment window: max |LTR_v|, |LTR_f|, |LTR_r|, the maximum course
+  deviation (the cg's lateral displacement from its position on entering the window, by
+  default, or from its lane centre), the largest offset from the lane centre, max |yaw|,
+  the first time each criterion is exceeded, and the verdicts overturning (|LTR_v| > 0.9),
+  axle overturning (|LTR_f| or |LTR_r| > 0.9), wheel unloading (a wheel's normal force
+  reaches zero), course deviation (> 0.5 m) and rotation (|yaw| > 0.2 rad), after Baker
+  (1986);
+* how a run ended (``RUN_STATUSES``): only runs that stayed assessable up to their window
+  give verdicts; a numerical failure or a vehicle lost before the window gives none.
 
 Wheels in the thesis's order: W1 front-right, W2 rear-right, W3 front-left, W4 rear-left.
 """
@@ -48,6 +52,22 @@ def load_transfer_ratios(wheel_fz: np.ndarray) -> tuple[np.ndarray, np.ndarray, 
     return ltr_f, ltr_r, ltr_v
 
 
+RUN_STATUSES = ("ok", "rolled_over", "left_lane", "lost_before_window", "failed_numerics")
+"""How a run ended, as points record it (``status``):
+
+* ``ok``: it ran to its end, in its lane and within the model's range;
+* ``rolled_over``: |roll| passed the tipping angle in (or after) the window: the run ended
+  there, the verdict is overturning;
+* ``left_lane``: the cg left its lane in (or after) the window: a course deviation;
+* ``lost_before_window``: the vehicle left its lane, or rolled over, before the assessment
+  window: its verdicts do not measure the gust or the tower and are not counted;
+* ``failed_numerics``: the state became non-finite: no verdict at all.
+"""
+
+ASSESSED_STATUSES = ("ok", "rolled_over", "left_lane")
+"""Statuses whose verdicts count (passes and accidents)."""
+
+
 @dataclass(frozen=True)
 class SafetyMetrics:
     """Safety metrics of one run within its assessment window (units per field)."""
@@ -55,7 +75,7 @@ class SafetyMetrics:
     max_abs_ltr_v: float  # [-]
     max_abs_ltr_f: float  # [-]
     max_abs_ltr_r: float  # [-]
-    max_lateral: float  # [m]
+    max_lateral: float  # [m] the course deviation measured (from assessment.deviation_reference)
     max_abs_yaw: float  # [rad]
     min_wheel_fz: float  # [N]
     overturning: bool
@@ -70,12 +90,22 @@ class SafetyMetrics:
     time_rotation: float
     max_wind_in_window: float = math.nan  # [m/s] largest |lateral wind| at the vehicle in the window
     accident_wind_speed: float = math.nan  # [m/s] the same up to the first overturning or course deviation
+    max_lane_offset: float = math.nan  # [m] largest |offset of the cg from its lane centre| in the window
+    lane_offset_at_entry: float = math.nan  # [m] the cg's offset from its lane centre on entering the window
+    status: str = "ok"  # RUN_STATUSES
+    end_time: float = math.nan  # [s] time of the run's last state
+    time_lost: float = math.nan  # [s] when the cg left its lane (or the vehicle rolled over), NaN if never
 
-    def as_dict(self) -> dict[str, float | bool]:
+    def as_dict(self) -> dict[str, float | bool | str]:
         return asdict(self)
 
     def failed(self, criterion: str) -> bool:
         return bool(getattr(self, criterion))
+
+    @property
+    def assessed(self) -> bool:
+        """Whether the verdicts count (the run stayed assessable up to its window)."""
+        return self.status in ASSESSED_STATUSES
 
 
 METRIC_UNITS = {
@@ -97,12 +127,39 @@ METRIC_UNITS = {
     "time_rotation": "s",
     "max_wind_in_window": "m/s",
     "accident_wind_speed": "m/s",
+    "max_lane_offset": "m",
+    "lane_offset_at_entry": "m",
+    "status": "",
+    "end_time": "s",
+    "time_lost": "s",
 }
 
 
 def _first_time(t: np.ndarray, flags: np.ndarray) -> float:
     idx = np.flatnonzero(flags)
     return float(t[idx[0]]) if idx.size else math.nan
+
+
+def window_reference(values: np.ndarray, sel: np.ndarray) -> np.ndarray:
+    """For every sample, ``values`` at the first sample of the window segment it lies in
+    (each contiguous run of ``sel`` is one segment, e.g. one tower's window)."""
+    sel = np.asarray(sel, dtype=bool)
+    starts = sel & ~np.concatenate(([False], sel[:-1]))
+    idx = np.where(starts, np.arange(sel.size), 0)
+    np.maximum.accumulate(idx, out=idx)
+    return values[idx]
+
+
+def not_assessed(status: str, end_time: float, time_lost: float = math.nan) -> SafetyMetrics:
+    """The metrics of a run whose verdicts do not count: NaN values, no accident flagged."""
+    nan = math.nan
+    return SafetyMetrics(
+        max_abs_ltr_v=nan, max_abs_ltr_f=nan, max_abs_ltr_r=nan, max_lateral=nan, max_abs_yaw=nan,
+        min_wheel_fz=nan, overturning=False, axle_overturning=False, wheel_unloading=False,
+        course_deviation=False, rotation=False, time_overturning=nan, time_axle_overturning=nan,
+        time_wheel_unloading=nan, time_course_deviation=nan, time_rotation=nan, status=status,
+        end_time=end_time, time_lost=time_lost,
+    )
 
 
 def assess_safety(
@@ -114,6 +171,7 @@ def assess_safety(
     thresholds: Thresholds,
     mask: np.ndarray | None = None,
     wind: np.ndarray | None = None,
+    reference: str = "window_entry",
 ) -> SafetyMetrics:
     """Evaluate the criteria of thesis 4.6.1 within ``window``.
 
@@ -122,7 +180,7 @@ def assess_safety(
     t : ndarray (n,)
         Time [s].
     lateral : ndarray (n,)
-        Lateral displacement of the body's cg from its lane [m].
+        Lateral offset of the body's cg from its lane centre [m].
     yaw : ndarray (n,)
         Yaw angle [rad].
     wheel_fz : ndarray (n, 4)
@@ -137,6 +195,10 @@ def assess_safety(
         Lateral wind at the vehicle [m/s]: gives the largest |wind| in the window and, when
         the vehicle overturns or deviates there, up to that moment (the thesis's accident
         or critical gust wind speed, 8.5).
+    reference : {'window_entry', 'lane_centre'}
+        What the course deviation is measured from: the cg's lateral position on entering
+        the window (each contiguous part of ``mask`` its own entry), i.e. the deviation the
+        gust or the tower causes (Baker 1986), or the lane centre.
     """
     if mask is not None:
         sel = np.asarray(mask, dtype=bool)
@@ -146,9 +208,14 @@ def assess_safety(
         sel = (t >= window[0] - 1e-12) & (t <= window[1] + 1e-12)
     if not sel.any():
         raise ValueError(f"assessment window {window} holds no time step")
+    if reference not in ("window_entry", "lane_centre"):
+        raise ValueError(f"reference must be 'window_entry' or 'lane_centre', got {reference!r}")
     tw = t[sel]
     ltr_f, ltr_r, ltr_v = (x[sel] for x in load_transfer_ratios(wheel_fz))
-    lat = np.abs(lateral[sel])
+    offset = np.asarray(lateral, dtype=float)
+    entry = window_reference(offset, sel)[sel]
+    lane = np.abs(offset[sel])
+    lat = np.abs(offset[sel] - entry) if reference == "window_entry" else lane
     ayaw = np.abs(yaw[sel])
     fz = wheel_fz[sel]
     min_fz = fz.min(axis=1)
@@ -184,4 +251,7 @@ def assess_safety(
         time_rotation=_first_time(tw, rot),
         max_wind_in_window=max_wind,
         accident_wind_speed=accident_wind,
+        max_lane_offset=float(lane.max()),
+        lane_offset_at_entry=float(entry[0]),
+        end_time=float(t[-1]),
     )

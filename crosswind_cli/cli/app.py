@@ -99,6 +99,10 @@ def validate(config: ConfigArg, set_: SetOption = None) -> None:
     from ..sweep.studies import plan_sweep
 
     case, raw = _load(config, set_)
+    if case.vehicle is not None:
+        from ..vehicle.simulate import check_time_step
+
+        check_time_step(case, where=str(config))
     kind = case.sweep.kind if case.sweep else "no sweep"
     if case.sweep is not None:
         points = plan_sweep(case, raw, str(config), config.parent)
@@ -140,6 +144,7 @@ def run(
     set_: SetOption = None,
 ) -> None:
     """Run one simulation and write its full time histories."""
+    from ..assessment.safety import CRITERIA
     from ..config.loading import config_sha256, resolved_yaml
     from ..results.files import write_run
     from ..vehicle.simulate import simulate
@@ -161,9 +166,13 @@ def run(
         return
     with _naming(config):
         result = simulate(case, base_dir=config.parent)
+    m = result.metrics
+    if m.status == "failed_numerics":
+        raise SimulationError(
+            f"the state became non-finite after t = {m.end_time:.4g} s (a numerical failure, not an accident); "
+            "no verdict; nothing written")
     text = resolved_yaml(case)
     write_run(output, result, text, config_sha256(text))
-    m = result.metrics
     typer.echo(f"wrote {output}")
     if result.bridge is not None:
         import numpy as np
@@ -176,12 +185,21 @@ def run(
         typer.echo(f"midspan: max|lateral| {np.max(np.abs(b.midspan_lateral)):.4g} m, "
                    f"max|vertical| {np.max(np.abs(b.midspan_vertical)):.4g} m, "
                    f"max|torsion| {np.max(np.abs(b.midspan_torsion)):.4g} rad")
+    if m.status == "lost_before_window":
+        typer.echo(f"status lost_before_window: the vehicle left its lane (or rolled over) at t = {m.time_lost:.3f} s, "
+                   "before the assessment window; no verdict (they would not measure the gust or the tower)")
+        return
     typer.echo(
         f"window {result.window[0]:g}-{result.window[1]:g} s: max|LTR_v| {m.max_abs_ltr_v:.3f}, "
         f"max|LTR_f| {m.max_abs_ltr_f:.3f}, max|LTR_r| {m.max_abs_ltr_r:.3f}, "
-        f"max lateral {m.max_lateral:.3f} m, max|yaw| {m.max_abs_yaw:.4f} rad"
+        f"course deviation {m.max_lateral:.3f} m ({case.assessment.deviation_reference.replace('_', ' ')}), "
+        f"lane offset {m.max_lane_offset:.3f} m, max|yaw| {m.max_abs_yaw:.4f} rad"
     )
-    verdicts = [c for c in ("overturning", "axle_overturning", "wheel_unloading", "course_deviation", "rotation") if m.failed(c)]
+    if m.status != "ok":
+        what = {"rolled_over": "the vehicle rolled over (past the tipping angle); the run ends there",
+                "left_lane": "the vehicle left its lane"}[m.status]
+        typer.echo(f"status {m.status}: {what} at t = {m.time_lost:.3f} s")
+    verdicts = [c for c in CRITERIA if m.failed(c)]
     typer.echo("accidents: " + (", ".join(verdicts) if verdicts else "none"))
 
 

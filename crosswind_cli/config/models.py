@@ -46,6 +46,21 @@ class SimulationConfig(StrictModel):
         description="End each run at the end of the assessment window when that comes before `duration` [-]; "
         "the safety verdicts only look inside the window.",
     )
+    rollover_angle: float | None = Field(
+        None,
+        gt=0.0,
+        le=1.5,
+        description="|Roll| at which the vehicle has rolled over and the run ends (the model has no body-road "
+        "contact beyond it); null for the static tipping angle atan(b_1 / (h_a + h_1)) of the vehicle, where its "
+        "cg passes over the downwind tyres [rad].",
+    )
+    max_lateral_offset: float = Field(
+        10.0,
+        gt=0.0,
+        le=100.0,
+        description="Offset of the cg from the driver's target line (the lane centre) at which the vehicle has left "
+        "the road and the run ends [m].",
+    )
 
 
 # --------------------------------------------------------------------------------------
@@ -164,6 +179,14 @@ class DriverConfig(StrictModel):
     reaction_time: float = Field(0.25, ge=0, le=5, description="Driver reaction (delay) time epsilon [s].")
     target_lateral_position: float = Field(
         0.0, ge=-20, le=20, description="Lateral position the driver steers to, Y in the earth frame [m]."
+    )
+    trim_gain: float = Field(
+        0.0,
+        ge=0,
+        le=10,
+        description="Trim (integral) gain lambda_3 on the time integral of the lane offset, delayed like the other "
+        "terms: the driver who holds a lane in a steady wind (docs/assumptions.md); 0 is the thesis's "
+        "proportional-derivative driver of eq. 4.52 [rad/(m s)].",
     )
     steering_ratio: float = Field(
         20.0,
@@ -439,7 +462,11 @@ class Thresholds(StrictModel):
     """Accident criteria (thesis 4.6.1, after Baker 1986 and Cheli et al. 2006)."""
 
     ltr: float = Field(0.9, gt=0, le=1.0, description="Overturning when |LTR| exceeds this [-].")
-    lateral_deviation: float = Field(0.5, gt=0, le=10, description="Course deviation when the body's lateral displacement from its lane exceeds this [m].")
+    lateral_deviation: float = Field(
+        0.5, gt=0, le=10,
+        description="Course deviation when the cg's lateral displacement from its reference "
+        "(assessment.deviation_reference) exceeds this [m].",
+    )
     yaw: float = Field(0.2, gt=0, le=3.2, description="Rotation accident when |yaw| exceeds this [rad].")
     wheel_load: float = Field(0.0, ge=0, description="Wheel unloading when a wheel's normal force falls to or below this [N].")
 
@@ -453,6 +480,20 @@ class AssessmentConfig(StrictModel):
         "is within towers.window_widths tower widths around a tower, thesis 8.5) or [start, end] [s].",
     )
     thresholds: Thresholds = Field(default_factory=Thresholds, description="Criteria thresholds (units per key).")
+    deviation_reference: Literal["window_entry", "lane_centre"] = Field(
+        "window_entry",
+        description="What the course deviation is measured from: 'window_entry', the cg's lateral position on "
+        "entering the assessment window (each tower's window its own), i.e. the deviation the gust or the tower "
+        "causes (Baker 1986, thesis 4.6.1); 'lane_centre', the lane centre, so that a steady offset held before "
+        "the window counts too. The offset from the lane centre is always reported as max_lane_offset [-].",
+    )
+    lane_width: float = Field(
+        3.75,
+        gt=0.5,
+        le=10.0,
+        description="Width of the vehicle's lane: a vehicle whose cg leaves the lane (offset beyond half of it) "
+        "before the assessment window is reported as lost, and its comfort is not evaluated [m].",
+    )
 
     @field_validator("window")
     @classmethod
@@ -563,9 +604,47 @@ class CriticalSweep(StrictModel):
     criteria: list[Criterion] = Field(
         default_factory=lambda: list(ALL_CRITERIA), min_length=1, description="Criteria searched [-]."
     )
-    comparison: CriticalComparison | None = Field(
-        None, description="A second critical sweep on a variant of the config (units per key); null for none."
+    label: str = Field("", description="What the main sweep is, for tables and plots (e.g. 'passing the tower') [-].")
+    comparisons: list[CriticalComparison] = Field(
+        default_factory=list,
+        max_length=8,
+        description="Further critical sweeps of the same outer values on variants of the config, each written "
+        "beside the first (units per key); `comparison: {...}` is accepted for a single one.",
     )
+    realisations: int = Field(
+        1,
+        ge=1,
+        le=200,
+        description="Realisations of the random inputs (the road, and the turbulent wind where there is one): each "
+        "runs its own accident-speed search; the table gives the median accident speed across them and the band "
+        "between the `band` quantiles. 1 is the single-realisation table [-].",
+    )
+    band: tuple[float, float] = Field(
+        (0.1, 0.9),
+        description="Lower and upper quantiles of the accident speeds across realisations that the table reports "
+        "as the band (empirical, inverted CDF; 'none in range' counts as above every speed) [-].",
+    )
+
+    @model_validator(mode="before")
+    @classmethod
+    def _single_comparison(cls, data: Any) -> Any:
+        if isinstance(data, dict) and "comparison" in data:
+            data = dict(data)
+            single = data.pop("comparison")
+            if "comparisons" in data:
+                raise ValueError("give either 'comparison' or 'comparisons', not both")
+            data["comparisons"] = [] if single is None else [single]
+        return data
+
+    @model_validator(mode="after")
+    def _check(self):
+        lo, hi = self.band
+        if not 0.0 <= lo < 0.5 < hi <= 1.0:
+            raise ValueError(f"band {list(self.band)}: needs 0 <= low < 0.5 < high <= 1")
+        groups = [c.group for c in self.comparisons]
+        if len(set(groups)) != len(groups):
+            raise ValueError(f"comparisons: every comparison needs its own group, got {groups}")
+        return self
 
 
 class FragilitySweep(StrictModel):

@@ -108,7 +108,7 @@ def simulate_crossing(case: CaseConfig, seed: int, base_dir=None, vehicle_acts_o
     deck_geom[L.D_DECK_AERO] = 1.0
     deck_geom[L.D_LENGTH] = length
 
-    out, bridge, iterations, failed = integrate_crossing(
+    out, bridge, iterations, failed, end = integrate_crossing(
         s0, p, road_z, road_geom, wind.field_u, wind.field_w, wind.field_geom, deck_geom,
         deck_x, phi, np.ascontiguousarray(system.Me), np.ascontiguousarray(system.Ce), lu, piv, system.E, al, be,
         q0, v0, a0, f_wind, np.ascontiguousarray(loads.nodal), float(t_w[0]), wind_dt,
@@ -120,7 +120,7 @@ def simulate_crossing(case: CaseConfig, seed: int, base_dir=None, vehicle_acts_o
             f"bridge.crossing.max_iterations = {cr.max_iterations} (tolerance {cr.tolerance:g}); the vehicle was at "
             f"X = {out[failed, L.O_X]:.1f} m"
         )
-    result = run_result(case, seed, out, s0)
+    result = run_result(case, seed, out, s0, end)
     result.history["vehicle_on_deck"] = out[:, L.O_ON_DECK] > 0.5
     result.history["deck_vertical_under_vehicle"] = out[:, L.O_DECK_Z].copy()
     t = out[:, L.O_T]

@@ -27,8 +27,10 @@ from ..bridge.newmark import (
     newmark_velocity_acceleration,
 )
 from ..bridge.shape_functions import hermite_cubic
-from ..vehicle.kernel import grid_cell, record_state, rk4_step
+from ..vehicle.kernel import end_state, grid_cell, record_state, rk4_step
 from ..vehicle.layout import (
+    END_COMPLETED,
+    END_NON_FINITE,
     D_LANE_Y,
     D_SURFACE_DZ,
     D_X0,
@@ -204,6 +206,8 @@ def integrate_crossing(s0, p, road_z, road_geom, wind_u, wind_w, wind_geom, deck
         Vehicle-bridge iterations used in each step.
     failed_step : int
         -1, or the step that did not converge (the outputs end there).
+    end : int
+        How the run ended (layout.END_*, as :func:`~crosswind_cli.vehicle.kernel.integrate_vehicle`).
     """
     n_modes = q0.shape[0]
     n_deck = deck_x.shape[0]
@@ -291,6 +295,8 @@ def integrate_crossing(s0, p, road_z, road_geom, wind_u, wind_w, wind_geom, deck
                 trial[j] = s[j]
             rk4_step(n, dt, trial, p, road_z, road_geom, wind_u, wind_w, wind_geom, wxs, win0, win1, deck_geom, out,
                      k1, k2, k3, k4, tmp, scratch, none)
+            if end_state(trial, p) == END_NON_FINITE:
+                return out[: n + 1], bridge[: n + 1], iterations[:n], -1, END_NON_FINITE
             record_state(n + 1, dt, trial, p, road_z, road_geom, wind_u, wind_w, wind_geom, wxs, win1, deck_geom,
                          out, k1)
             tyre_modal_forces(deck_x, phi, out[n + 1], deck_geom, buf, fv)
@@ -302,7 +308,7 @@ def integrate_crossing(s0, p, road_z, road_geom, wind_u, wind_w, wind_geom, deck
                 break
         iterations[n] = it
         if not converged:
-            return out[: n + 2], bridge[: n + 2], iterations[: n + 1], n
+            return out[: n + 2], bridge[: n + 2], iterations[: n + 1], n, END_COMPLETED
         for j in range(N_STATE):
             s[j] = trial[j]
         newmark_velocity_acceleration(qn, q, v, a, dt, beta, gamma, vn, an)
@@ -316,4 +322,7 @@ def integrate_crossing(s0, p, road_z, road_geom, wind_u, wind_w, wind_geom, deck
             for r in range(n_modes):
                 acc += phi_mid[c, r] * q[r]
             bridge[n + 1, c] = acc
-    return out, bridge, iterations, -1
+        end = end_state(s, p)
+        if end != END_COMPLETED:
+            return out[: n + 2], bridge[: n + 2], iterations[: n + 1], -1, end
+    return out, bridge, iterations, -1, END_COMPLETED

@@ -724,13 +724,7 @@ def _draw_critical(ctx: _Context) -> None:
         raise ConfigError(f"{ctx.source}: /critical lacks the outer values '{outer_name}'")
     x = np.asarray(c[outer_name], dtype=float)
     x_label = _label(PATH_LABELS.get(outer_path, outer_path), c.units.get(outer_name, ""))
-    criteria = [k for k in CRITERIA if f"accident_vehicle_speed_{k}" in c]
-    criteria += sorted(
-        n[len("accident_vehicle_speed_") :]
-        for n in c.arrays
-        if n.startswith("accident_vehicle_speed_")
-        and n[len("accident_vehicle_speed_") :] not in criteria
-    )
+    criteria = _critical_criteria(c)
     labels = _criterion_labels(d.config)
     stage = np.asarray(points.arrays.get("stage", np.array(["grid"] * len(x))), dtype=object)
     kmh = np.asarray(
@@ -769,6 +763,8 @@ def _draw_critical(ctx: _Context) -> None:
         elif np.any(np.isnan(y)):
             label += ": none in range at some values"
         z = 3 + k  # the larger markers below, so coinciding ones stay visible
+        if f"accident_vehicle_speed_{crit}_low" in c:
+            _draw_band(ax, c, crit, x, colour, v_hi + 0.55 * pad)
         ax.plot(
             x,
             y,
@@ -868,7 +864,101 @@ def _draw_critical(ctx: _Context) -> None:
         summary,
     )
 
+    listed = [str(c.get("group")) for c in (_cfg(d.config, "sweep.comparisons") or []) if isinstance(c, dict)]
+    others = [g for g in listed if g in d.groups] + sorted(
+        g for g in d.groups if g.startswith("critical_") and g not in listed)
+    if others:
+        _draw_critical_comparison(ctx, ["critical"] + others, summary)
     _draw_points_map(ctx, points, outer_path, summary)
+
+
+def _critical_criteria(c) -> list[str]:
+    """The criteria of a /critical group (its 'criteria' attribute; older files: by names)."""
+    if "criteria" in c.attrs:
+        return [str(k) for k in np.atleast_1d(c.attrs["criteria"])]
+    return [k for k in CRITERIA if f"accident_vehicle_speed_{k}" in c]
+
+
+def _draw_band(ax, c, crit: str, x: np.ndarray, colour: str, none_level: float) -> None:
+    """The band across realisations (low and high quantiles), 'none' drawn at ``none_level``."""
+    lo = np.asarray(c[f"accident_vehicle_speed_{crit}_low"], dtype=float)
+    hi = np.asarray(c[f"accident_vehicle_speed_{crit}_high"], dtype=float)
+    hi = np.where(np.isnan(hi) & np.isfinite(lo), none_level, hi)
+    ok = np.isfinite(lo) & np.isfinite(hi)
+    if ok.any():
+        ax.fill_between(x, np.where(ok, lo, np.nan), np.where(ok, hi, np.nan), color=colour, alpha=0.13, lw=0)
+
+
+COMPARISON_STYLE = ("-", "--", ":", "-.")
+
+
+def _draw_critical_comparison(ctx: _Context, groups: list[str], summary: str) -> None:
+    """One panel per criterion: the accident speed of the main sweep and of each comparison
+    (e.g. passing the tower, without the tower, the open ground: thesis Figure 8.28), with the
+    band across realisations where there are several."""
+    d = ctx.data
+    main = d.groups["critical"]
+    criteria = _critical_criteria(main)
+    n = len(criteria)
+    ncols = min(3, n)
+    nrows = int(math.ceil(n / ncols))
+    fig, axes = ctx.figure(size=(4.2 * ncols, 3.6 * nrows + 1.2), nrows=nrows, ncols=ncols)
+    axes = np.atleast_1d(axes).ravel()
+    labels = _criterion_labels(d.config)
+    top = 0.0
+    for name in groups:
+        g = d.groups[name]
+        for crit in criteria:
+            for key in (f"accident_vehicle_speed_{crit}", f"accident_vehicle_speed_{crit}_high"):
+                if key in g:
+                    vals = np.asarray(g[key], dtype=float)
+                    if np.isfinite(vals).any():
+                        top = max(top, float(np.nanmax(vals)))
+    top = top + 10.0 if top > 0 else 160.0
+    for k, crit in enumerate(criteria):
+        ax = axes[k]
+        for j, name in enumerate(groups):
+            g = d.groups[name]
+            if f"accident_vehicle_speed_{crit}" not in g:
+                continue
+            outer_path = str(g.attrs.get("outer_path", "wind.gust.speed"))
+            outer_name = "gust_speed" if outer_path == "wind.gust.speed" and "gust_speed" in g else outer_path
+            x = np.asarray(g[outer_name], dtype=float)
+            y = np.asarray(g[f"accident_vehicle_speed_{crit}"], dtype=float)
+            colour = f"C{j}"
+            label = str(g.attrs.get("label", "the main sweep" if name == "critical" else name))
+            if f"accident_vehicle_speed_{crit}_low" in g:
+                _draw_band(ax, g, crit, x, colour, top)
+            ax.plot(x, y, color=colour, ls=COMPARISON_STYLE[j % len(COMPARISON_STYLE)], marker="o", ms=5, lw=1.6,
+                    label=label if k == 0 else None)
+            none = np.isnan(y)
+            if "accident_vehicle_speed_lost" in g:
+                # where the vehicle is lost before the window, no failure below that speed: a cross there
+                lost = np.asarray(g["accident_vehicle_speed_lost"], dtype=float)
+                at = none & np.isfinite(lost)
+                if at.any():
+                    ax.plot(x[at], lost[at], ls="none", marker="x", ms=8, mew=2, color=colour,
+                            label="lost before the window from this speed (no failure below)" if k == 0 and j == 0
+                            else None)
+                none &= ~np.isfinite(lost)
+            if none.any():
+                ax.plot(x[none], np.full(none.sum(), top), ls="none", marker="o", ms=5, mfc="none", color=colour,
+                        alpha=0.5)
+        ax.set_title(labels.get(crit, crit.replace("_", " ")), fontsize=9)
+        ax.set_ylim(0.0, top + 8.0)
+        ax.set_xlabel("wind speed [m/s]")
+        ax.set_ylabel("accident vehicle speed [km/h]")
+        ax.grid(alpha=0.3)
+    for ax in axes[n:]:
+        ax.set_visible(False)
+    fig.legend(loc="outside lower center", ncols=min(3, len(groups)), fontsize=8.5, frameon=False)
+    ctx.save(
+        fig,
+        "accident_speed_comparison.png",
+        "Accident vehicle speed per criterion: the main sweep against its comparisons (median and band "
+        "across realisations; open markers at the top: none in range)",
+        summary,
+    )
 
 
 def _draw_points_map(ctx: _Context, points: _Group, outer_path: str, summary: str) -> None:

@@ -8,7 +8,7 @@ from pathlib import Path
 
 import numpy as np
 
-from ..assessment.safety import METRIC_UNITS
+from ..assessment.safety import METRIC_UNITS, RUN_STATUSES
 from ..sweep.points import SPEED_PATHS
 from ..sweep.studies import SweepOutcome
 from ..vehicle.simulate import HISTORY_DESCRIPTIONS, HISTORY_UNITS, RunResult
@@ -71,7 +71,11 @@ def write_run(path: Path | str, result: RunResult, config_yaml: str, sha: str) -
         a = f.create_group("assessment")
         a.attrs["window_start"] = result.window[0]
         a.attrs["window_end"] = result.window[1]
+        a.attrs["status"] = result.metrics.status
+        a.attrs["status_values"] = "how the run ended: " + ", ".join(RUN_STATUSES)
         for name, value in result.metrics.as_dict().items():
+            if isinstance(value, str):
+                continue  # the status: the group's attribute
             write_dataset(a, name, np.float64(value) if not isinstance(value, bool) else np.bool_(value), METRIC_UNITS[name])
 
 
@@ -110,8 +114,10 @@ def write_points_group(f, name: str, outcome: SweepOutcome) -> None:
 
         units.update(COMFORT_UNITS)
     for name_, unit in units.items():
-        vals = np.array([m[name_] for m in outcome.metrics], dtype=object if name_ == "comfort_category" else None)
-        write_dataset(g, name_, vals, unit)
+        text = name_ in ("comfort_category", "status")
+        vals = np.array([m[name_] for m in outcome.metrics], dtype=object if text else None)
+        write_dataset(g, name_, vals, unit or "1", ("how the run ended: " + ", ".join(RUN_STATUSES))
+                      if name_ == "status" else "")
         columns.append(name_)
     write_dataset(g, "seed", np.array([pt.seed for pt in outcome.points], dtype=np.int64), "1", "random seed of the point")
     write_dataset(g, "point_id", np.array([pt.id for pt in outcome.points], dtype=object), "1", "stable point id")
@@ -141,6 +147,11 @@ def write_fragility_group(f, frag: dict) -> None:
     write_dataset(g, "vehicle_speed_kmh", np.array(frag["vehicle_speeds"]) * 3.6, "km/h", "vehicle speed of each row")
     write_dataset(g, "wind", np.array(frag["winds"], dtype=float), swept_units(frag["wind_path"]),
                   f"the wind parameter {frag['wind_path']}, one column each")
+    for key, what in (("valid", "realisations whose verdicts count, (vehicle, wind): the probabilities' n"),
+                      ("lost", "realisations lost before the window (left the lane or rolled over), (vehicle, wind)"),
+                      ("failed", "realisations that failed numerically, (vehicle, wind)")):
+        if key in frag:
+            write_dataset(g, key, np.asarray(frag[key], dtype=np.int64), "1", what)
     for c in frag["criteria"]:
         d = frag[c]
         cg = g.create_group(c)
@@ -157,23 +168,51 @@ def write_fragility_group(f, frag: dict) -> None:
 
 
 def write_critical_group(f, name: str, c: dict) -> None:
-    """The accident vehicle speeds of a critical sweep, one row per outer value."""
+    """The accident vehicle speeds of a critical sweep, one row per outer value: per criterion
+    (and the pseudo-criterion 'lost') the median over the realisations, their band and count
+    of 'none', and every realisation's value (outer value x realisation)."""
     cg = f.create_group(name)
     cg.attrs["outer_path"] = c["outer_path"]
+    cg.attrs["criteria"] = list(c["criteria"])
+    cg.attrs["realisations"] = int(c.get("realisations", 1))
+    cg.attrs["band"] = np.array(c.get("band", (0.1, 0.9)), dtype=float)
     if "label" in c:
         cg.attrs["label"] = c["label"]
     outer = "gust_speed" if c["outer_path"] == "wind.gust.speed" else c["outer_path"]
     write_dataset(cg, outer, np.array(c["outer_values"], dtype=float), swept_units(c["outer_path"]))
     write_dataset(cg, "outer_index", np.array(c["outer_index"], dtype=np.int64), "1", "index of the outer value")
     cols = [outer, "outer_index"]
-    for crit in c["criteria"]:
+    for key, what in (("failed_points", "points of this outer value that failed numerically (no verdict)"),
+                      ("unassessed_points", "points of this outer value whose verdicts do not count (lost before "
+                       "the window or failed)")):
+        if key in c:
+            write_dataset(cg, key, np.asarray(c[key], dtype=np.int64), "1", what)
+            cols.append(key)
+    for crit in c.get("searched", c["criteria"]):
+        what = ("the vehicle is lost before the window (leaves its lane or rolls over)" if crit == "lost"
+                else f"{crit} occurs")
+        median = " (median over the realisations)" if c.get("realisations", 1) > 1 else ""
         write_dataset(cg, f"accident_vehicle_speed_{crit}", c[f"accident_vehicle_speed_{crit}"], "km/h",
-                      f"lowest vehicle speed at which {crit} occurs (NaN: none in range)")
+                      f"lowest vehicle speed at which {what}{median}; NaN: none in range")
         write_dataset(cg, f"status_{crit}", np.array(c[f"status_{crit}"], dtype=object), "1",
-                      "found | at_range_start (fails at the lowest speed) | none_in_range")
-        write_dataset(cg, f"non_monotone_{crit}", c[f"non_monotone_{crit}"].astype(np.int64), "1",
-                      "grid speeds above the first failure that pass")
+                      "found | at_range_start (fails at the lowest speed) | found_above_unassessed (the speeds below "
+                      "do not count) | none_in_range")
+        write_dataset(cg, f"non_monotone_{crit}", np.asarray(c[f"non_monotone_{crit}"]).astype(np.int64), "1",
+                      "grid speeds above the first failure that pass (summed over the realisations)")
         cols += [f"accident_vehicle_speed_{crit}", f"status_{crit}", f"non_monotone_{crit}"]
+        if f"count_none_{crit}" in c:
+            lo, hi = c.get("band", (0.1, 0.9))
+            write_dataset(cg, f"accident_vehicle_speed_{crit}_low", c[f"accident_vehicle_speed_{crit}_low"], "km/h",
+                          f"the {lo:g} quantile of the realisations' accident speeds; NaN: none in range")
+            write_dataset(cg, f"accident_vehicle_speed_{crit}_high", c[f"accident_vehicle_speed_{crit}_high"], "km/h",
+                          f"the {hi:g} quantile of the realisations' accident speeds; NaN: none in range")
+            write_dataset(cg, f"count_none_{crit}", c[f"count_none_{crit}"], "1",
+                          "realisations that found no accident in range")
+            write_dataset(cg, f"accident_vehicle_speed_{crit}_realisations",
+                          c[f"accident_vehicle_speed_{crit}_realisations"], "km/h",
+                          "each realisation's accident speed, (outer value, realisation); NaN: none in range")
+            cols += [f"accident_vehicle_speed_{crit}_low", f"accident_vehicle_speed_{crit}_high",
+                     f"count_none_{crit}", f"accident_vehicle_speed_{crit}_realisations"]
     cg.attrs["columns"] = cols
 
 

@@ -124,7 +124,9 @@ def merge_shards(paths: list[Path], output: Path) -> int:
             pieces = [p["groups"][name] for p in parts if name in p["groups"]]
             data = {k: np.concatenate([np.atleast_1d(pc["data"][k][0]) for pc in pieces]) for k in pieces[0]["data"]}
             if "point_id" in data:
-                if "round" in data:
+                if "round" in data and "realisation" in data:
+                    order = np.lexsort((data["vehicle.speed"], data["realisation"], data["outer_index"], data["round"]))
+                elif "round" in data:
                     order = np.lexsort((data["vehicle.speed"], data["outer_index"], data["round"]))
                 else:
                     order = np.argsort(data["index"], kind="stable")
@@ -150,5 +152,7 @@ def _write_fragility(f, config_yaml: str, points) -> None:
     cols = {k: points[k][()] for k in points}
     pts = [SimpleNamespace(values=(("vehicle.speed", float(v)), (wind_path, float(w))))
            for v, w in zip(cols["vehicle.speed"], cols[wind_path], strict=True)]
-    metrics = [{c: bool(cols[c][i]) for c in case.sweep.criteria} for i in range(len(pts))]
+    status = [x.decode() if isinstance(x, bytes) else str(x) for x in cols["status"]] if "status" in cols else None
+    metrics = [{**{c: bool(cols[c][i]) for c in case.sweep.criteria}, "status": status[i] if status else "ok"}
+               for i in range(len(pts))]
     write_fragility_group(f, aggregate(case, pts, metrics))

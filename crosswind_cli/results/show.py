@@ -34,37 +34,72 @@ def format_table(headers: list[str], rows: list[list[Any]]) -> str:
     return "\n".join(out)
 
 
-def _accident_cell(value: float, status: str, non_monotone: int) -> str:
-    if status == "none_in_range":
+def _speed_text(value: float) -> str:
+    return "none" if math.isnan(value) else f"{value:.0f}"
+
+
+def _accident_cell(value: float, status: str, non_monotone: int, low: float | None = None,
+                   high: float | None = None) -> str:
+    if status == "none_in_range" and low is None:
         return "none"
-    text = f"{value:.0f}"
-    if status == "at_range_start":
+    text = "none" if math.isnan(value) else f"{value:.0f}"
+    if status == "at_range_start" and not math.isnan(value):
         text = "<=" + text
     if non_monotone:
         text += "*"
+    if low is not None and not (math.isnan(value) and math.isnan(low) and math.isnan(high)):
+        text += f" ({_speed_text(low)}-{_speed_text(high)})"
     return text
 
 
 def critical_table(critical: dict[str, Any], speed_range: tuple[float, float] | None = None) -> str:
-    """Accident vehicle speed [km/h] per outer value and criterion."""
+    """Accident vehicle speed [km/h] per outer value and criterion: with several
+    realisations the median and, in brackets, the band across them; the speed from which the
+    vehicle is lost before the window; the count of numerically failed points."""
     outer = critical["outer_path"]
     crits = critical["criteria"]
-    headers = [outer] + crits
+    n_real = int(critical.get("realisations", 1))
+    has_lost = "accident_vehicle_speed_lost" in critical and not all(
+        s == "none_in_range" for s in critical["status_lost"])
+    failed = np.asarray(critical.get("failed_points", np.zeros(len(critical["outer_values"]), dtype=int)))
+    headers = [outer] + crits + (["lost"] if has_lost else []) + (["failed points"] if failed.any() else [])
     rows = []
     for i, o in enumerate(critical["outer_values"]):
         row = [o]
-        for c in crits:
-            row.append(
-                _accident_cell(
-                    float(critical[f"accident_vehicle_speed_{c}"][i]),
-                    critical[f"status_{c}"][i],
-                    int(critical[f"non_monotone_{c}"][i]),
-                )
+        for c in crits + (["lost"] if has_lost else []):
+            band = {}
+            if n_real > 1:
+                band = {"low": float(critical[f"accident_vehicle_speed_{c}_low"][i]),
+                        "high": float(critical[f"accident_vehicle_speed_{c}_high"][i])}
+            cell = _accident_cell(
+                float(critical[f"accident_vehicle_speed_{c}"][i]),
+                critical[f"status_{c}"][i],
+                int(critical[f"non_monotone_{c}"][i]) if n_real == 1 else 0,  # the band shows the scatter
+                **band,
             )
+            lost = float(critical["accident_vehicle_speed_lost"][i]) if has_lost else math.nan
+            if c != "lost" and not math.isnan(lost) and cell.startswith("none"):
+                # no failure where the vehicle reaches the window, but from `lost` on it does not
+                at_start = critical["status_lost"][i] == "at_range_start"
+                cell = "lost" if at_start else f"none<{lost:.0f}" + cell[len("none"):]
+            row.append(cell)
+        if failed.any():
+            row.append(int(failed[i]))
         rows.append(row)
-    note = "accident vehicle speed [km/h]: lowest speed at which the criterion fails; 'none' = no failure in range"
-    if any(int(x) for c in crits for x in critical[f"non_monotone_{c}"]):
+    if n_real > 1:
+        lo, hi = critical.get("band", (0.1, 0.9))
+        note = (f"accident vehicle speed [km/h] over {n_real} realisations: median (band {lo:g}-{hi:g} quantiles); "
+                "lowest speed at which the criterion fails; 'none' = no failure in range")
+    else:
+        note = "accident vehicle speed [km/h]: lowest speed at which the criterion fails; 'none' = no failure in range"
+    if n_real == 1 and any(int(x) for c in crits for x in critical[f"non_monotone_{c}"]):
         note += "; * = some faster grid speeds pass again (not monotone)"
+    if has_lost:
+        note += ("; lost = lowest speed at which the vehicle leaves its lane (or rolls over) before the window: "
+                 "the criteria count only the speeds where it reaches the window ('none<L': no failure below the "
+                 "lost speed L; 'lost': lost at every speed)")
+    if failed.any():
+        note += "; failed points = runs that failed numerically (no verdict, never counted)"
     return note + "\n" + format_table(headers, rows)
 
 
@@ -78,18 +113,23 @@ def sweep_table(outcome) -> str:
         return fragility_table(outcome.fragility)
     if outcome.critical is not None:
         text = critical_table(outcome.critical)
+        if outcome.critical.get("label"):
+            text = f"{outcome.critical['label']}:\n" + text
         for _group, comp in outcome.extra.get("comparisons", []):
             text += f"\n\n{comp.critical.get('label', 'comparison')}:\n" + critical_table(comp.critical)
         return text
     comfort = bool(outcome.metrics) and "a_v" in outcome.metrics[0]
-    headers = list(outcome.swept_paths) + ["max|LTR_v|", "max lat [m]", "max|yaw| [rad]", "accidents"]
+    headers = list(outcome.swept_paths) + ["max|LTR_v|", "deviation [m]", "max|yaw| [rad]", "accidents"]
     if comfort:
         headers += ["a_wy [m/s^2]", "a_wz [m/s^2]", "a_v [m/s^2]", "comfort"]
     rows = []
     for pt, m in zip(outcome.points, outcome.metrics, strict=True):
         vals = [v * 3.6 if path == "vehicle.speed" else v for path, v in pt.values]
         acc = [c for c in ("overturning", "axle_overturning", "wheel_unloading", "course_deviation", "rotation") if m[c]]
-        row = vals + [m["max_abs_ltr_v"], m["max_lateral"], m["max_abs_yaw"], ",".join(acc) or "none"]
+        verdict = ",".join(acc) or "none"
+        if m.get("status", "ok") not in ("ok",):
+            verdict = f"{m['status']}" + (f": {verdict}" if acc else "")
+        row = vals + [m["max_abs_ltr_v"], m["max_lateral"], m["max_abs_yaw"], verdict]
         if comfort:
             row += [m["a_wy"], m["a_wz"], m["a_v"], m["comfort_category"]]
         rows.append(row)
@@ -159,15 +199,7 @@ def show_text(data: dict[str, Any], max_rows: int = 40) -> str:
     if "critical" in groups:
         c = groups["critical"]
         cd = {k: v["data"] for k, v in c["datasets"].items()}
-        outer = c["attrs"].get("outer_path", "gust_speed")
-        name = "gust_speed" if outer == "wind.gust.speed" else outer
-        crits = [k[len("accident_vehicle_speed_") :] for k in cd if k.startswith("accident_vehicle_speed_")]
-        table = {"outer_path": outer, "outer_values": list(cd[name]), "criteria": crits}
-        for k in crits:
-            table[f"accident_vehicle_speed_{k}"] = cd[f"accident_vehicle_speed_{k}"]
-            table[f"status_{k}"] = list(cd[f"status_{k}"])
-            table[f"non_monotone_{k}"] = cd[f"non_monotone_{k}"]
-        lines += ["", critical_table(table)]
+        lines += ["", critical_table(critical_from_group(c["attrs"], cd))]
     if "points" in groups:
         pts = groups["points"]["datasets"]
         hidden = {"point_id", "seed", "max_abs_ltr_f", "max_abs_ltr_r", "min_wheel_fz"}
@@ -183,3 +215,25 @@ def show_text(data: dict[str, Any], max_rows: int = 40) -> str:
         for k, d in asm["datasets"].items():
             lines.append(f"  {k} = {_fmt(np.asarray(d['data']).item())} {d['units'] if d['units'] != '1' else ''}".rstrip())
     return "\n".join(lines)
+
+
+def critical_from_group(attrs: dict[str, Any], cd: dict[str, Any]) -> dict[str, Any]:
+    """The table dict of :func:`critical_table` from a ``/critical`` group's attributes and
+    datasets (``cw show``, ``cw plot``)."""
+    outer = attrs.get("outer_path", "wind.gust.speed")
+    name = "gust_speed" if outer == "wind.gust.speed" else outer
+    crits = list(attrs["criteria"]) if "criteria" in attrs else [
+        k[len("status_"):] for k in cd if k.startswith("status_") and k != "status_lost"]
+    table: dict[str, Any] = {"outer_path": outer, "outer_values": list(cd[name]), "criteria": crits,
+                             "realisations": int(attrs.get("realisations", 1)),
+                             "band": tuple(attrs.get("band", (0.1, 0.9)))}
+    if "failed_points" in cd:
+        table["failed_points"] = np.asarray(cd["failed_points"])
+    for k in crits + (["lost"] if "status_lost" in cd else []):
+        for key in (f"accident_vehicle_speed_{k}", f"accident_vehicle_speed_{k}_low",
+                    f"accident_vehicle_speed_{k}_high", f"non_monotone_{k}", f"count_none_{k}",
+                    f"accident_vehicle_speed_{k}_realisations"):
+            if key in cd:
+                table[key] = cd[key]
+        table[f"status_{k}"] = [x.decode() if isinstance(x, bytes) else str(x) for x in cd[f"status_{k}"]]
+    return table

@@ -253,13 +253,23 @@ def accident_speed(case, raw, thesis, base_dir, jobs) -> StudyResult:
     res = StudyResult()
     headers = ["gust speed [m/s]"] + [f"{k} [km/h]" for k in c["criteria"]]
     rows = []
+    n_real = int(c.get("realisations", 1))
+
+    def band(k, i):
+        if n_real == 1:
+            return " (not monotone)" if int(c[f"non_monotone_{k}"][i]) else ""
+        lo, hi = (float(c[f"accident_vehicle_speed_{k}_{q}"][i]) for q in ("low", "high"))
+        return f" ({'none' if math.isnan(lo) else fmt(lo)}-{'none' if math.isnan(hi) else fmt(hi)})"
+
     for i, g in enumerate(gusts):
         rows.append([g] + [
-            ("none in range" if c[f"status_{k}"][i] == "none_in_range" else
-             ("<= " if c[f"status_{k}"][i] == "at_range_start" else "") + fmt(float(c[f"accident_vehicle_speed_{k}"][i])) +
-             (" (not monotone)" if int(c[f"non_monotone_{k}"][i]) else ""))
+            ("none in range" if math.isnan(float(c[f"accident_vehicle_speed_{k}"][i])) else
+             ("<= " if c[f"status_{k}"][i] == "at_range_start" else "") + fmt(float(c[f"accident_vehicle_speed_{k}"][i])))
+            + band(k, i)
             for k in c["criteria"]])
-    res.tables.append(("Accident vehicle speed by criterion", markdown_table(headers, rows)))
+    caption = "Accident vehicle speed by criterion" + (
+        f": the median of {n_real} road realisations and, in brackets, the 10-90 % band" if n_real > 1 else "")
+    res.tables.append((caption, markdown_table(headers, rows)))
     lo_speed = float(outcome.points[0].case.vehicle.speed) * 3.6
 
     def speed(k, i):
@@ -392,9 +402,13 @@ def category_span(category: str) -> tuple[int, int]:
 
 
 def _spearman(x, y) -> float:
+    """Spearman's rank correlation over the pairs where both are finite (a run whose comfort
+    is not evaluated has NaN)."""
     from scipy.stats import spearmanr
 
-    return float(spearmanr(x, y).statistic)
+    x, y = np.asarray(x, dtype=float), np.asarray(y, dtype=float)
+    ok = np.isfinite(x) & np.isfinite(y)
+    return float(spearmanr(x[ok], y[ok]).statistic)
 
 
 @analysis("comfort_speed")
@@ -402,20 +416,26 @@ def comfort_speed(case, raw, thesis, base_dir, jobs) -> StudyResult:
     from ..sweep.studies import run_sweep
 
     outcome = run_sweep(case, raw, "study", base_dir, jobs=jobs)
-    speeds = np.array([pt.case.vehicle.speed * 3.6 for pt in outcome.points])
-    a_wy = np.array([m["a_wy"] for m in outcome.metrics])
-    a_wz = np.array([m["a_wz"] for m in outcome.metrics])
-    a_v = np.array([m["a_v"] for m in outcome.metrics])
-    cats = [m["comfort_category"] for m in outcome.metrics]
-    lat = np.array([m["max_lateral"] for m in outcome.metrics])
+    all_speeds = np.array([pt.case.vehicle.speed * 3.6 for pt in outcome.points])
+    status = [m.get("status", "ok") for m in outcome.metrics]
+    lat = np.array([m["max_lane_offset"] for m in outcome.metrics])
     accidents = [", ".join(c for c in ("overturning", "course_deviation", "rotation") if m[c]) or "none"
                  for m in outcome.metrics]
     res = StudyResult()
-    res.tables.append(("ISO 2631-1 frequency-weighted r.m.s. at the driver's seat, and the run's safety", markdown_table(
+    res.tables.append(("ISO 2631-1 frequency-weighted r.m.s. at the driver's seat, and the run's safety (comfort is "
+                       "not evaluated for a run that did not keep its lane)", markdown_table(
         ["vehicle speed [km/h]", "a_wy [m/s^2]", "a_wz [m/s^2]", "a_v [m/s^2]", "category",
-         "max lateral deviation [m]", "accidents in the run"],
-        [[s, y, z, v, c, la, ac] for s, y, z, v, c, la, ac in zip(speeds, a_wy, a_wz, a_v, cats, lat, accidents,
-                                                                   strict=True)])))
+         "max lane offset [m]", "status", "accidents in the run"],
+        [[sp, m["a_wy"], m["a_wz"], m["a_v"], m["comfort_category"], la, st, ac]
+         for sp, m, la, st, ac in zip(all_speeds, outcome.metrics, lat, status, accidents, strict=True)])))
+    # the trends over the runs that kept their lane (a lost vehicle's "comfort" measures an accident)
+    ok = [i for i, st in enumerate(status) if st == "ok"]
+    lost = [float(all_speeds[i]) for i, st in enumerate(status) if st != "ok"]
+    speeds = all_speeds[ok]
+    a_wy = np.array([outcome.metrics[i]["a_wy"] for i in ok])
+    a_wz = np.array([outcome.metrics[i]["a_wz"] for i in ok])
+    a_v = np.array([outcome.metrics[i]["a_v"] for i in ok])
+    cats = [outcome.metrics[i]["comfort_category"] for i in ok]
     lo, hi = thesis.get("category_low_speed", []), thesis.get("category_high_speed", [])
     low_span = category_span(cats[0])
     high_span = category_span(cats[-1])
@@ -442,12 +462,15 @@ def comfort_speed(case, raw, thesis, base_dir, jobs) -> StudyResult:
             low_span[0] <= want_low[1] and low_span[1] >= want_low[0],
             f"cw: '{cats[0]}' (a_v {fmt(a_v[0])} m/s^2)"))
     if want_high:
+        top = float(all_speeds[-1])
         res.findings.append(Finding(
-            f"at {fmt(speeds[-1])} km/h the ride is '{hi[0]}' to '{hi[1]}'",
-            high_span[0] <= want_high[1] and high_span[1] >= want_high[0],
-            f"cw: '{cats[-1]}' (a_v {fmt(a_v[-1])} m/s^2)"))
+            f"at {fmt(top)} km/h the ride is '{hi[0]}' to '{hi[1]}'",
+            bool(speeds[-1] == top and high_span[0] <= want_high[1] and high_span[1] >= want_high[0]),
+            f"cw: '{cats[-1]}' (a_v {fmt(a_v[-1])} m/s^2)" if speeds[-1] == top else
+            f"cw: not evaluated, the lorry leaves its lane at {fmt(top)} km/h ({status[-1]}); at {fmt(speeds[-1])} "
+            f"km/h '{cats[-1]}' (a_v {fmt(a_v[-1])} m/s^2)"))
     res.summary = {"speeds_kmh": speeds.tolist(), "a_wy": a_wy.tolist(), "a_wz": a_wz.tolist(), "a_v": a_v.tolist(),
-                   "categories": cats}
+                   "categories": cats, "not_evaluated_kmh": lost}
     return res
 
 
@@ -666,4 +689,4 @@ def bridge_modal_convergence(case, raw, thesis, base_dir, jobs) -> StudyResult:
 
 
 # the chapter 6 analyses register themselves on import
-from . import crossing_analyses, tower_analyses  # noqa: E402,F401,I001
+from . import crossing_analyses, tower_analyses, verdict_analyses  # noqa: E402,F401,I001

@@ -232,15 +232,18 @@ def comfort_bridge_ground(case, raw, thesis, base_dir, jobs) -> StudyResult:
     ground = run_sweep(ground_case, ground_raw, "study (ground)", base_dir, jobs=jobs)
     speeds = np.array([pt.case.vehicle.speed * 3.6 for pt in bridge.points])
     get = {name: (np.array([m[name] for m in bridge.metrics]), np.array([m[name] for m in ground.metrics]))
-           for name in ("a_wy", "a_wz", "a_v", "max_lateral")}
+           for name in ("a_wy", "a_wz", "a_v", "max_lane_offset")}
+    status = ([m.get("status", "ok") for m in bridge.metrics], [m.get("status", "ok") for m in ground.metrics])
     res = StudyResult()
     rows = []
     for k, s in enumerate(speeds):
         rows.append([float(s)] + [float(get[n][j][k]) for n in ("a_wy", "a_wz", "a_v") for j in (0, 1)]
-                    + [float(get["max_lateral"][0][k]), float(get["max_lateral"][1][k])])
+                    + [float(get["max_lane_offset"][0][k]), float(get["max_lane_offset"][1][k]),
+                       f"{status[0][k]} / {status[1][k]}"])
     res.tables.append(("ISO 2631-1 weighted r.m.s. at the driver's seat over the deck's length (Figure 6.36)",
                        markdown_table(["speed [km/h]", "a_wy bridge", "a_wy ground", "a_wz bridge", "a_wz ground",
-                                       "a_v bridge", "a_v ground", "max lateral bridge [m]", "max lateral ground [m]"],
+                                       "a_v bridge", "a_v ground", "max lane offset bridge [m]",
+                                       "max lane offset ground [m]", "status bridge / ground"],
                                       rows)))
     slight = float(thesis.get("slight_difference", 0.15))
     for j, where in ((0, "on the bridge"), (1, "on the ground")):

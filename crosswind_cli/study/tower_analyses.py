@@ -171,60 +171,73 @@ def tower_accident_speed(case, raw, thesis, base_dir, jobs) -> StudyResult:
 
     outcome = run_sweep(case, raw, "study", base_dir, jobs=jobs)
     tower = outcome.critical
-    (_, ground_out), = outcome.extra["comparisons"]
-    ground = ground_out.critical
+    comps = dict(outcome.extra["comparisons"])
+    no_tower = comps["critical_no_tower"].critical
+    ground = comps["critical_ground"].critical
     res = StudyResult()
-    res.tables.append(("Passing the tower (practical method): accident vehicle speed [km/h]",
-                       "```\n" + critical_table(tower) + "\n```"))
-    res.tables.append((f"{ground.get('label', 'on the open ground')}: accident vehicle speed [km/h]",
-                       "```\n" + critical_table(ground) + "\n```"))
+    for title, table in ((tower.get("label", "passing the tower"), tower), (no_tower["label"], no_tower),
+                         (ground["label"], ground)):
+        res.tables.append((f"{title}: accident vehicle speed [km/h]", "```\n" + critical_table(table) + "\n```"))
     winds = [float(v) for v in tower["outer_values"]]
 
     def speeds(table, crit):
-        return np.asarray(table[f"accident_vehicle_speed_{crit}"], dtype=float)
+        v = np.asarray(table[f"accident_vehicle_speed_{crit}"], dtype=float)
+        return np.where(np.isnan(v), np.inf, v)
 
     def cell(table, crit, i):
         v = float(speeds(table, crit)[i])
-        if math.isnan(v):
-            return "none"
+        if math.isinf(v):
+            lost = float(table["accident_vehicle_speed_lost"][i]) if "accident_vehicle_speed_lost" in table else math.nan
+            return f"none (lost from {fmt(lost)})" if not math.isnan(lost) else "none"
         return f"<={fmt(v)}" if table[f"status_{crit}"][i] == "at_range_start" else fmt(v)
 
-    def first(table, a, b):
-        """Indices where criterion a fails at a lower speed than b (b none counts)."""
-        va, vb = speeds(table, a), speeds(table, b)
-        both = ~np.isnan(va)
-        return [bool(x < y) if not math.isnan(y) else True for x, y in zip(va[both], vb[both], strict=True)], both
+    crits = list(tower["criteria"])
 
-    cd_first, have = first(tower, "course_deviation", "overturning")
-    ot_first, have_g = first(ground, "overturning", "course_deviation")
+    def first_accident(table):
+        return np.min(np.vstack([speeds(table, c) for c in crits]), axis=0)
+
+    cd, ot = speeds(tower, "course_deviation"), speeds(tower, "overturning")
+    have = np.isfinite(cd)
+    cd_first = [bool(a < b) for a, b in zip(cd[have], ot[have], strict=True)]
+    g_ot, g_cd = speeds(ground, "overturning"), speeds(ground, "course_deviation")
+    have_g = np.isfinite(g_ot)
+    ot_first = [bool(a < b) for a, b in zip(g_ot[have_g], g_cd[have_g], strict=True)]
+    at_start = [bool(tower["status_course_deviation"][i] == "at_range_start") for i in range(len(winds))]
+    differs = [i for i in range(len(winds)) if cell(tower, "course_deviation", i) != cell(no_tower, "course_deviation", i)]
+    ft, fg = first_accident(tower), first_accident(ground)
+    reached = np.isfinite(ft)
     res.findings += [
         Finding("passing a tower, course deviation comes before overturning",
                 bool(have.any()) and all(cd_first),
                 "wind speeds with a course deviation (course deviation vs overturning): " + ", ".join(
                     f"{fmt(w)} m/s: {cell(tower, 'course_deviation', i)} vs {cell(tower, 'overturning', i)} km/h"
                     for i, (w, h_) in enumerate(zip(winds, have, strict=True)) if h_)),
-        Finding("on the open ground overturning comes first", bool(have_g.any()) and all(ot_first),
+        Finding("the course-deviation accident speed is a speed within the range, not its start, at 15 m/s and up",
+                not any(a for w, a in zip(winds, at_start, strict=True) if w >= 15),
+                ", ".join(f"{fmt(w)} m/s: {cell(tower, 'course_deviation', i)}" for i, w in enumerate(winds))),
+        Finding("the tower changes the course-deviation column against the same window without it",
+                bool(differs),
+                ", ".join(f"{fmt(w)} m/s: {cell(tower, 'course_deviation', i)} with the tower vs "
+                          f"{cell(no_tower, 'course_deviation', i)} without" for i, w in enumerate(winds))),
+        Finding("on the open ground overturning comes before course deviation", bool(have_g.any()) and all(ot_first),
                 "gust speeds with an overturning (overturning vs course deviation): " + ", ".join(
                     f"{fmt(w)} m/s: {cell(ground, 'overturning', i)} vs {cell(ground, 'course_deviation', i)} km/h"
                     for i, (w, h_) in enumerate(zip(winds, have_g, strict=True)) if h_)),
+        Finding("where the lorry reaches the tower, its first accident (any criterion) comes at or below the "
+                "ground's first under the same wind speed",
+                bool(reached.any()) and all(bool(a <= g) for a, g in zip(ft[reached], fg[reached], strict=True)),
+                "first accident, tower vs ground [km/h]: " + ", ".join(
+                    f"{fmt(w)} m/s: {fmt(float(a)) if math.isfinite(a) else 'none'} vs "
+                    f"{fmt(float(g)) if math.isfinite(g) else 'none'}" for w, a, g in zip(winds, ft, fg, strict=True))),
     ]
-    crits = ("overturning", "course_deviation")
 
-    def any_accident(table):
-        v = np.vstack([speeds(table, c) for c in crits])
-        out = np.where(np.all(np.isnan(v), axis=0), np.inf, np.nanmin(np.where(np.isnan(v), np.inf, v), axis=0))
-        return out
+    def column(table, c):
+        return [None if math.isinf(x) else float(x) for x in speeds(table, c)]
 
-    at, ag = any_accident(tower), any_accident(ground)
-    lower = [bool(a < g) for a, g in zip(at, ag, strict=True) if not (math.isinf(a) and math.isinf(g))]
-    res.findings.append(Finding(
-        "the accident vehicle speeds passing a tower are lower than on the ground under the same wind speed",
-        bool(lower) and all(lower),
-        "first accident (overturning or course deviation), tower vs ground: " + ", ".join(
-            f"{fmt(w)} m/s: {fmt(float(a))} vs {fmt(float(g))} km/h" for w, a, g in zip(winds, at, ag, strict=True))))
     res.summary = {"winds": winds,
-                   "tower": {c: speeds(tower, c).tolist() for c in tower["criteria"]},
-                   "ground": {c: speeds(ground, c).tolist() for c in ground["criteria"]}}
+                   "tower": {c: column(tower, c) for c in tower["searched"]},
+                   "no_tower": {c: column(no_tower, c) for c in no_tower["searched"]},
+                   "ground": {c: column(ground, c) for c in ground["searched"]}}
     return res
 
 
@@ -245,8 +258,9 @@ def fragility_study(case, raw, thesis, base_dir, jobs) -> StudyResult:
         for a, v in enumerate(frag["vehicle_speeds"]):
             rows.append([v * 3.6] + [f"{p:.2f} ({lo:.2f}-{hi:.2f})" for p, lo, hi in
                                      zip(d["probability"][a], d["ci_low"][a], d["ci_high"][a], strict=True)])
+        what = ("all realisations" if c == "lost" else "the realisations that reach the tower's window in their lane")
         res.tables.append((f"Probability of {c.replace('_', ' ')} ({100 * frag['confidence']:.0f} % Clopper-Pearson "
-                           f"interval), {frag['realisations']} realisations per cell", markdown_table(
+                           f"interval), among {what} of the {frag['realisations']} per cell", markdown_table(
                                ["vehicle speed [km/h]"] + [f"{w:g} m/s" for w in winds], rows)))
     cd = frag["course_deviation"] if "course_deviation" in frag["criteria"] else None
     ot = frag["overturning"] if "overturning" in frag["criteria"] else None

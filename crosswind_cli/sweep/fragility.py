@@ -1,8 +1,11 @@
 """Monte Carlo accident fragility (thesis 9.2, point 4): the probability of each accident
 against the mean wind speed, from N turbulent realisations per wind and vehicle speed.
 
-For every (vehicle speed, wind speed) the k accidents among n realisations give p = k / n
-with a Clopper-Pearson interval (exact binomial). Per vehicle speed and criterion a
+For every (vehicle speed, wind speed) the k accidents among the n realisations whose
+verdicts count give p = k / n with a Clopper-Pearson interval (exact binomial): a
+realisation lost before the window (the vehicle left its lane or rolled over on the way)
+or failed numerically is counted apart (``lost``, ``failed``), so p is the probability of
+the accident given that the vehicle reaches the window in its lane. Per vehicle speed and criterion a
 lognormal fragility curve P(U) = Phi(ln(U / theta) / beta) is fitted by maximum likelihood
 on the binomial counts (the usual method for fragility functions from simulations, e.g.
 Baker 2015, Earthquake Spectra 31), giving the median theta and the dispersion beta, and
@@ -21,6 +24,7 @@ from typing import Any
 import numpy as np
 
 from ..config.loading import ConfigError
+from ..assessment.safety import ASSESSED_STATUSES
 from ..config.models import CaseConfig, FragilitySweep
 from .points import Point, make_point, parameter_values
 from .seeds import point_seed
@@ -43,6 +47,9 @@ def plan_fragility(case: CaseConfig, raw: dict[str, Any], where: str, base_dir) 
                 seed = point_seed(case.seed, f"{base.id};realisation={r}")
                 points.append(Point(values=values, case=base.case, seed=seed, base_dir=base_dir,
                                     road_seed=None if sweep.vary_road else case.seed))
+    from .studies import check_time_steps
+
+    check_time_steps(points, where)
     return points
 
 
@@ -57,7 +64,7 @@ def clopper_pearson(k: np.ndarray, n: int, confidence: float) -> tuple[np.ndarra
     return lo, hi
 
 
-def fit_lognormal(x: np.ndarray, k: np.ndarray, n: int) -> tuple[float, float, str]:
+def fit_lognormal(x: np.ndarray, k: np.ndarray, n) -> tuple[float, float, str]:
     """Maximum-likelihood lognormal fragility (theta, beta, status) of k failures in n trials
     at intensities x (positive). Status: 'fitted', 'no_failures', 'all_fail'."""
     from scipy.optimize import minimize
@@ -65,8 +72,9 @@ def fit_lognormal(x: np.ndarray, k: np.ndarray, n: int) -> tuple[float, float, s
 
     x = np.asarray(x, dtype=float)
     k = np.asarray(k, dtype=float)
+    n = np.broadcast_to(np.asarray(n, dtype=float), k.shape)
     keep = x > 0
-    x, k = x[keep], k[keep]
+    x, k, n = x[keep], k[keep], n[keep]
     if k.sum() == 0:
         return math.nan, math.nan, "no_failures"
     if np.all(k == n):
@@ -103,29 +111,48 @@ def aggregate(case: CaseConfig, points: list[Point], metrics: list[dict[str, Any
                            "criteria": list(sweep.criteria)}
     counts = {c: np.zeros((len(speeds), len(winds)), dtype=np.int64) for c in sweep.criteria}
     seen = np.zeros((len(speeds), len(winds)), dtype=np.int64)
+    valid = np.zeros_like(seen)  # realisations whose verdicts count
+    lost = np.zeros_like(seen)  # lost before the window (left the lane or rolled over)
+    failed = np.zeros_like(seen)  # numerical failures
     for pt, m in zip(points, metrics, strict=True):
         vals = dict(pt.values)
         a, b = index[(round(float(vals["vehicle.speed"]), 9), round(float(vals[sweep.wind.path]), 9))]
         seen[a, b] += 1
+        status = m.get("status", "ok")
+        if status not in ASSESSED_STATUSES:
+            lost[a, b] += status == "lost_before_window"
+            failed[a, b] += status == "failed_numerics"
+            continue
+        valid[a, b] += 1
         for c in sweep.criteria:
             counts[c][a, b] += bool(m[c])
     if np.any(seen != n):
         raise ValueError("a fragility table needs every realisation of every (vehicle, wind) pair")
     from scipy.stats import norm
 
-    for c in sweep.criteria:
+    out["valid"], out["lost"], out["failed"] = valid, lost, failed
+    # 'lost': the probability that the vehicle leaves its lane (or rolls over) before the window,
+    # among all realisations but the numerical failures
+    counts["lost"] = lost
+    out["criteria"] = list(sweep.criteria) + ["lost"]
+    for c in out["criteria"]:
         k = counts[c]
-        lo, hi = clopper_pearson(k, n, sweep.confidence)
+        n_c = valid + lost if c == "lost" else valid
+        lo, hi = clopper_pearson(k, np.maximum(n_c, 1), sweep.confidence)
         med, bet, st = [], [], []
         at = {lev: [] for lev in sweep.probability_levels}
         for a in range(len(speeds)):
-            th, be, status = fit_lognormal(np.array(winds), k[a], n)
+            keep = n_c[a] > 0
+            th, be, status = fit_lognormal(np.array(winds)[keep], k[a][keep], n_c[a][keep])
             med.append(th)
             bet.append(be)
             st.append(status)
             for lev in sweep.probability_levels:
                 at[lev].append(th * math.exp(be * norm.ppf(lev)) if status == "fitted" else math.nan)
-        out[c] = {"failures": k, "probability": k / n, "ci_low": lo, "ci_high": hi, "median": np.array(med),
+        prob = np.where(n_c > 0, k / np.maximum(n_c, 1), np.nan)
+        lo = np.where(n_c > 0, lo, np.nan)
+        hi = np.where(n_c > 0, hi, np.nan)
+        out[c] = {"failures": k, "probability": prob, "ci_low": lo, "ci_high": hi, "median": np.array(med),
                   "beta": np.array(bet), "status": st, "wind_at": {lev: np.array(v) for lev, v in at.items()}}
     return out
 
@@ -148,4 +175,15 @@ def fragility_table(frag: dict[str, Any]) -> str:
             rows.append([v * 3.6, c, f["median"][a], f["beta"][a]] + [f["wind_at"][lev][a] for lev in levels])
     note = (f"lognormal fragility from {frag['realisations']} turbulent realisations per point, "
             f"{frag['wind_path']} {', '.join(f'{w:g}' for w in frag['winds'])}")
-    return note + "\n" + format_table(headers, rows)
+    text = note + "\n" + format_table(headers, rows)
+    lost = np.asarray(frag.get("lost", 0))
+    failed = np.asarray(frag.get("failed", 0))
+    if lost.sum() or failed.sum():
+        per = "; ".join(f"{v * 3.6:g} km/h: " + ", ".join(f"{int(n)} at {w:g}" for n, w in zip(lost[a], frag["winds"],
+                                                                                             strict=True) if n)
+                        for a, v in enumerate(frag["vehicle_speeds"]) if lost[a].sum())
+        text += (f"\nnot counted in the accidents: {int(lost.sum())} realisations lost before the window (left the "
+                 f"lane or rolled over on the way{': ' + per if per else ''}), {int(failed.sum())} numerical "
+                 "failures; the accident probabilities are those given that the vehicle reaches the window in its "
+                 "lane, 'lost' is the probability that it does not")
+    return text

@@ -12,6 +12,7 @@ assumed: a pass above the first failure is counted and reported (``non_monotone`
 
 from __future__ import annotations
 
+import dataclasses
 import itertools
 import math
 from collections.abc import Callable
@@ -23,8 +24,10 @@ import numpy as np
 
 from ..config.loading import ConfigError
 from ..config.models import CaseConfig, CriticalSweep, GridSweep
+from ..assessment.safety import ASSESSED_STATUSES
 from .execution import run_points
 from .points import Point, make_point, parameter_values, range_values
+from .seeds import point_seed
 
 
 @dataclass
@@ -69,7 +72,9 @@ def plan_grid(case: CaseConfig, raw: dict[str, Any], where: str, base_dir: Path 
         combos = list(zip(*axes, strict=True))
     else:
         combos = list(itertools.product(*axes))
-    return [make_point(raw, tuple(c), where, base_dir, case.seed, case.seed_mode) for c in combos]
+    points = [make_point(raw, tuple(c), where, base_dir, case.seed, case.seed_mode) for c in combos]
+    check_time_steps(points, where)
+    return points
 
 
 def _run_plan(plan, jobs, progress, on_total, backend, journal, shard):
@@ -115,17 +120,60 @@ def critical_axes(case: CaseConfig, where: str) -> tuple[list[Any], list[float]]
     return outer_values, speeds
 
 
+def realisation_seed(case: CaseConfig, base: Point, r: int) -> int:
+    """Seed of realisation ``r`` of a critical sweep's point: realisation 0 is the point's own
+    seed (a one-realisation sweep is the plain table); realisation r >= 1 draws from the case
+    seed and 'realisation=r' (common mode: one road per realisation for every speed and outer
+    value, common random numbers) or from the point's id and r (per_point)."""
+    if r == 0:
+        return base.seed
+    if case.seed_mode == "common":
+        return point_seed(case.seed, f"realisation={r}")
+    return point_seed(case.seed, f"{base.id};realisation={r}")
+
+
+def _critical_point(case, raw, where, base_dir, cache, o, v, r) -> Point:
+    """The point (outer value o, vehicle speed v [m/s], realisation r), validated once per (o, v)."""
+    key = (repr(o), _speed_key(v))
+    base = cache.get(key)
+    if base is None:
+        base = make_point(raw, ((case.sweep.outer.path, o), ("vehicle.speed", v)), where, base_dir, case.seed,
+                          case.seed_mode)
+        cache[key] = base
+    if case.sweep.realisations == 1:
+        return base
+    return dataclasses.replace(base, values=(*base.values, ("realisation", r)), seed=realisation_seed(case, base, r))
+
+
 def plan_critical(case: CaseConfig, raw: dict[str, Any], where: str, base_dir: Path | None,
                   outer_indices: list[int] | None = None) -> list[Point]:
-    """The coarse-grid points of a critical sweep (of the given outer values), validated."""
+    """The coarse-grid points of a critical sweep (of the given outer values), validated, in
+    the order (outer value, realisation, speed)."""
     outer_values, speeds = critical_axes(case, where)
-    path = case.sweep.outer.path
     sel = range(len(outer_values)) if outer_indices is None else outer_indices
-    return [
-        make_point(raw, ((path, outer_values[oi]), ("vehicle.speed", v)), where, base_dir, case.seed, case.seed_mode)
+    cache: dict = {}
+    points = [
+        _critical_point(case, raw, where, base_dir, cache, outer_values[oi], v, r)
         for oi in sel
+        for r in range(case.sweep.realisations)
         for v in speeds
     ]
+    check_time_steps(points, where)
+    return points
+
+
+def check_time_steps(points: list[Point], where: str) -> None:
+    """Refuse a sweep whose time step is beyond the vehicle's RK4 stability limit, before
+    anything runs (checked at the lowest and highest vehicle speed of the plan)."""
+    from ..vehicle.simulate import check_time_step
+
+    with_vehicle = [p for p in points if p.case.vehicle is not None]
+    if not with_vehicle:
+        return
+    lo = min(with_vehicle, key=lambda p: p.case.vehicle.speed)
+    hi = max(with_vehicle, key=lambda p: p.case.vehicle.speed)
+    for p in {id(lo): lo, id(hi): hi}.values():
+        check_time_step(p.case, where=f"{where} (sweep point {p.id})")
 
 
 def plan_sweep(case: CaseConfig, raw: dict[str, Any], where: str, base_dir: Path | None) -> list[Point]:
@@ -139,16 +187,37 @@ def plan_sweep(case: CaseConfig, raw: dict[str, Any], where: str, base_dir: Path
 
         return plan_fragility(case, raw, where, base_dir)
     points = plan_critical(case, raw, where, base_dir)
-    comp = case.sweep.comparison
-    if comp is not None:
-        outer_values, _ = critical_axes(case, where)
+    outer_values, _ = critical_axes(case, where)
+    for comp in case.sweep.comparisons:
         c_raw, c_case = comparison_config(raw, comp, outer_values, where, base_dir)
-        points += plan_critical(c_case, c_raw, f"{where} (sweep.comparison)", base_dir)
+        points += plan_critical(c_case, c_raw, f"{where} (sweep.comparisons: {comp.group})", base_dir)
     return points
 
 
 def _speed_key(v: float) -> float:
     return round(v, 9)
+
+
+LOST = "lost"
+"""The pseudo-criterion of a critical search: the vehicle is lost before the window."""
+
+
+def _flag(metrics: dict[str, Any], crit: str) -> bool | None:
+    """Whether a point fails ``crit`` (True/False), or None when its verdicts do not count."""
+    status = metrics.get("status", "ok")
+    if crit == LOST:
+        return status == "lost_before_window"
+    if status not in ASSESSED_STATUSES:
+        return None
+    return bool(metrics[crit])
+
+
+def quantile_speeds(values: np.ndarray, q: float) -> float:
+    """Empirical quantile of accident speeds [km/h] across realisations, 'none in range'
+    counting as +inf (a quantile above the last finding is 'none'); the inverted CDF, so
+    the result is always one of the realisations' values."""
+    v = np.where(np.isnan(values), np.inf, values)
+    return float(np.quantile(v, q, method="inverted_cdf"))
 
 
 def run_critical(
@@ -163,56 +232,74 @@ def run_critical(
     journal=None,
     shard: tuple[int, int] | None = None,
 ) -> SweepOutcome:
-    """Accident vehicle speeds (thesis 4.7.2) by coarse scan, bracket check and bisection; a
-    shard takes its slice of the outer values (each outer value's search is independent)."""
+    """Accident vehicle speeds (thesis 4.7.2) by coarse scan, bracket check and bisection, for
+    each outer value and realisation; a shard takes its slice of the outer values (each outer
+    value's search is independent).
+
+    Only points whose verdicts count (``assessment.safety.ASSESSED_STATUSES``) decide a
+    criterion; a point lost before the window is searched as the pseudo-criterion 'lost' (the
+    lowest speed at which the vehicle does not reach the window in its lane), and numerical
+    failures are counted. With N realisations the table holds, per criterion, the median
+    accident speed across them and the band between the sweep's lower and upper quantiles.
+    """
     sweep = case.sweep
     assert isinstance(sweep, CriticalSweep)
     outer_path = sweep.outer.path
     outer_values, speeds = critical_axes(case, where)
     res = float(sweep.resolution)
     criteria = list(sweep.criteria)
+    searched = criteria + [LOST]
+    n_real = sweep.realisations
     sel = shard_select(len(outer_values), shard)
+    cache: dict = {}
 
-    def point(o, v) -> Point:
-        return make_point(raw, ((outer_path, o), ("vehicle.speed", v)), where, base_dir, case.seed, case.seed_mode)
+    def point(oi: int, v: float, r: int) -> Point:
+        return _critical_point(case, raw, where, base_dir, cache, outer_values[oi], v, r)
 
     # 1. the coarse grid, validated in full before anything runs
     grid_points = plan_critical(case, raw, where, base_dir, sel)
-    n_bisect_est = len(sel) * len(criteria) * max(1, math.ceil(math.log2(max(2.0, (speeds[1] - speeds[0]) / res if len(speeds) > 1 else 2.0))))
+    n_bisect_est = len(sel) * n_real * len(criteria) * max(1, math.ceil(math.log2(max(2.0, (speeds[1] - speeds[0]) / res if len(speeds) > 1 else 2.0))))
     if on_total:
         on_total(len(grid_points) + n_bisect_est)
     grid_metrics = run_points(grid_points, jobs, progress, backend, journal=journal)
     all_points = list(grid_points)
     all_metrics = list(grid_metrics)
     stages = ["grid"] * len(grid_points)
-    order = [(0, sel[k // len(speeds)], speeds[k % len(speeds)]) for k in range(len(grid_points))]
-    known: dict[tuple[int, float], dict[str, Any]] = {}
-    for k, (pt, m) in enumerate(zip(grid_points, grid_metrics, strict=True)):
-        oi = sel[k // len(speeds)]
-        known[(oi, _speed_key(pt.values[1][1]))] = m
+    runs = [(oi, r) for oi in sel for r in range(n_real)]
+    order = []
+    known: dict[tuple[int, int, float], dict[str, Any]] = {}
+    for k, m in enumerate(grid_metrics):
+        oi, r = runs[k // len(speeds)]
+        v = speeds[k % len(speeds)]
+        order.append((0, oi, r, v))
+        known[(oi, r, _speed_key(v))] = m
 
-    # 2. brackets per (outer value, criterion)
-    brackets: dict[tuple[int, str], list[float]] = {}
-    status: dict[tuple[int, str], str] = {}
-    non_monotone: dict[tuple[int, str], int] = {}
-    for oi in sel:
-        for crit in criteria:
-            fails = [bool(known[(oi, _speed_key(v))][crit]) for v in speeds]
-            key = (oi, crit)
-            if not any(fails):
+    # 2. brackets per (outer value, realisation, criterion); a point whose verdict does not
+    # count is skipped: the bracket's lower end is the highest counted pass below the first
+    # counted failure
+    brackets: dict[tuple[int, int, str], list[float]] = {}
+    status: dict[tuple[int, int, str], str] = {}
+    non_monotone: dict[tuple[int, int, str], int] = {}
+    for oi, r in runs:
+        for crit in searched:
+            flags = [_flag(known[(oi, r, _speed_key(v))], crit) for v in speeds]
+            key = (oi, r, crit)
+            if True not in flags:
                 status[key] = "none_in_range"
                 non_monotone[key] = 0
                 continue
-            first = fails.index(True)
-            non_monotone[key] = sum(1 for f in fails[first + 1 :] if not f)
-            if first == 0:
-                status[key] = "at_range_start"
-                brackets[key] = [speeds[0], speeds[0]]
+            first = flags.index(True)
+            non_monotone[key] = sum(1 for f in flags[first + 1:] if f is False)
+            below = [i for i in range(first) if flags[i] is False]
+            if not below:
+                status[key] = "at_range_start" if first == 0 else "found_above_unassessed"
+                brackets[key] = [speeds[first], speeds[first]]
             else:
                 status[key] = "found"
-                brackets[key] = [speeds[first - 1], speeds[first]]
+                brackets[key] = [speeds[below[-1]], speeds[first]]
 
-    # 3. bisection rounds, all open brackets in parallel; each speed simulated once
+    # 3. bisection rounds, all open brackets in parallel; each speed simulated once; a
+    # midpoint whose verdict does not count closes the bracket from above (conservative)
     base = speeds[0]
 
     def midpoint(lo: float, hi: float) -> float:
@@ -225,50 +312,69 @@ def run_critical(
     round_no = 0
     while True:
         round_no += 1
-        wanted: dict[tuple[int, float], float] = {}
-        for (oi, _crit), (lo, hi) in brackets.items():
+        wanted: dict[tuple[int, int, float], float] = {}
+        for (oi, r, _crit), (lo, hi) in brackets.items():
             if hi - lo > res * (1 + 1e-9):
                 mid = midpoint(lo, hi)
-                k = (oi, _speed_key(mid))
+                k = (oi, r, _speed_key(mid))
                 if k not in known:
                     wanted[k] = mid
         if not wanted:
             break
         new_keys = sorted(wanted)
-        new_points = [point(outer_values[oi], wanted[(oi, sk)]) for oi, sk in new_keys]
+        new_points = [point(oi, wanted[(oi, r, sk)], r) for oi, r, sk in new_keys]
         new_metrics = run_points(new_points, jobs, progress, backend, journal=journal)
         for k, pt, m in zip(new_keys, new_points, new_metrics, strict=True):
             known[k] = m
             all_points.append(pt)
             all_metrics.append(m)
             stages.append("bisection")
-            order.append((round_no, k[0], pt.values[1][1]))
+            order.append((round_no, k[0], k[1], wanted[k]))
         for key, (lo, hi) in list(brackets.items()):
-            oi, crit = key
+            oi, r, crit = key
             if hi - lo > res * (1 + 1e-9):
                 mid = midpoint(lo, hi)
-                if known[(oi, _speed_key(mid))][crit]:
-                    brackets[key] = [lo, mid]
-                else:
-                    brackets[key] = [mid, hi]
+                flag = _flag(known[(oi, r, _speed_key(mid))], crit)
+                brackets[key] = [lo, mid] if flag is not False else [mid, hi]
 
+    failed = {oi: sum(1 for (o, _r, _v), m in known.items() if o == oi and m.get("status") == "failed_numerics")
+              for oi in sel}
+    unassessed = {oi: sum(1 for (o, _r, _v), m in known.items() if o == oi and _flag(m, criteria[0]) is None)
+                  for oi in sel}
+    q_lo, q_hi = sweep.band
     table: dict[str, Any] = {"outer_path": outer_path, "outer_values": [outer_values[oi] for oi in sel],
-                             "outer_index": list(sel), "criteria": criteria}
-    for crit in criteria:
-        acc = []
+                             "outer_index": list(sel), "criteria": criteria, "searched": searched,
+                             "realisations": n_real, "band": [q_lo, q_hi],
+                             "failed_points": np.array([failed[oi] for oi in sel], dtype=np.int64),
+                             "unassessed_points": np.array([unassessed[oi] for oi in sel], dtype=np.int64)}
+    for crit in searched:
+        per = np.full((len(sel), n_real), np.nan)
         st = []
         nm = []
-        for oi in sel:
-            key = (oi, crit)
-            st.append(status[key])
-            nm.append(non_monotone[key])
-            acc.append(round(brackets[key][1] * 3.6, 9) if key in brackets else math.nan)
-        table[f"accident_vehicle_speed_{crit}"] = np.array(acc)
+        for i, oi in enumerate(sel):
+            row_status = []
+            for r in range(n_real):
+                key = (oi, r, crit)
+                row_status.append(status[key])
+                if key in brackets:
+                    per[i, r] = round(brackets[key][1] * 3.6, 9)
+            st.append(_row_status(row_status, per[i]))
+            nm.append(sum(non_monotone[(oi, r, crit)] for r in range(n_real)))
+        table[f"accident_vehicle_speed_{crit}"] = np.array([quantile_speeds(row, 0.5) for row in per])
+        table[f"accident_vehicle_speed_{crit}"][np.isinf(table[f"accident_vehicle_speed_{crit}"])] = np.nan
         table[f"status_{crit}"] = st
         table[f"non_monotone_{crit}"] = np.array(nm)
+        if n_real > 1:
+            for name, q in (("low", q_lo), ("high", q_hi)):
+                vals = np.array([quantile_speeds(row, q) for row in per])
+                vals[np.isinf(vals)] = np.nan
+                table[f"accident_vehicle_speed_{crit}_{name}"] = vals
+            table[f"count_none_{crit}"] = np.isnan(per).sum(axis=1).astype(np.int64)
+            table[f"accident_vehicle_speed_{crit}_realisations"] = per
+    swept = [outer_path, "vehicle.speed"] + (["realisation"] if n_real > 1 else [])
     outcome = SweepOutcome(
         kind="critical",
-        swept_paths=[outer_path, "vehicle.speed"],
+        swept_paths=swept,
         points=all_points,
         metrics=all_metrics,
         stages=stages,
@@ -276,14 +382,31 @@ def run_critical(
         order=order,
         shard=shard,
     )
-    if sweep.comparison is not None:
-        comp = sweep.comparison
+    if sweep.label:
+        table["label"] = sweep.label
+    comparisons = []
+    for comp in sweep.comparisons:
         c_raw, c_case = comparison_config(raw, comp, outer_values, where, base_dir)
-        c_out = run_critical(c_case, c_raw, f"{where} (sweep.comparison)", base_dir, jobs, progress, None, backend,
-                             journal=journal, shard=shard)
+        c_out = run_critical(c_case, c_raw, f"{where} (sweep.comparisons: {comp.group})", base_dir, jobs, progress,
+                             None, backend, journal=journal, shard=shard)
         c_out.critical["label"] = comp.label
-        outcome.extra["comparisons"] = [(comp.group, c_out)]
+        comparisons.append((comp.group, c_out))
+    if comparisons:
+        outcome.extra["comparisons"] = comparisons
     return outcome
+
+
+def _row_status(statuses: list[str], speeds_kmh: np.ndarray) -> str:
+    """The status of a table cell from its realisations' searches: that of the realisation
+    whose accident speed is the median (the median's own), 'none_in_range' when the median
+    is above every finding."""
+    med = quantile_speeds(speeds_kmh, 0.5)
+    if math.isinf(med):
+        return "none_in_range"
+    for st, v in zip(statuses, speeds_kmh, strict=True):
+        if v == med:
+            return st
+    return "found"
 
 
 def comparison_config(raw: dict[str, Any], comp, outer_values, where: str, base_dir):
@@ -295,6 +418,7 @@ def comparison_config(raw: dict[str, Any], comp, outer_values, where: str, base_
     data = copy.deepcopy(raw)
     sweep = data["sweep"]
     sweep.pop("comparison", None)
+    sweep.pop("comparisons", None)
     for path, value in comp.set.items():
         set_dotted(data, path, value)
     sweep = data["sweep"]

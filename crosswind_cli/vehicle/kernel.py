@@ -78,6 +78,17 @@ from .layout import (
     O_YW,
     O_Z,
     O_ZVT,
+    O_INT_Y,
+    END_COMPLETED,
+    END_LEFT_ROAD,
+    END_NON_FINITE,
+    END_ROLLED_OVER,
+    P_LAMBDA3,
+    P_LATERAL_LIMIT,
+    P_ROLL_LIMIT,
+    S_ROLL,
+    S_WHEEL0,
+    S_Y,
     O_ZW,
     P_AF,
     P_CLZ,
@@ -680,7 +691,55 @@ def _steer(p, out, n, frac, dt, s_stage):
         vy_e = t01 * p[P_SPEED] + t11 * s_stage[6] + t21 * s_stage[7]
     else:
         y, vy_e = _delayed(out, n, frac, d, dt, O_Y, O_VY_EARTH)
-    return (-p[P_LAMBDA1] * (y - p[P_TARGET_Y]) - p[P_LAMBDA2] * vy_e) / p[P_STEER_RATIO]
+    delta = -p[P_LAMBDA1] * (y - p[P_TARGET_Y]) - p[P_LAMBDA2] * vy_e
+    if p[P_LAMBDA3] != 0.0:
+        # the trim driver: the integral of the lane offset up to the delayed time
+        tau = (n + frac - d) * dt
+        if d == 0:
+            integral = out[n, O_INT_Y] + frac * dt * s_stage[1]
+        else:
+            integral, _ = _delayed(out, n, frac, d, dt, O_INT_Y, O_Y)
+        if tau < 0.0:
+            tau = 0.0
+        delta -= p[P_LAMBDA3] * (integral - p[P_TARGET_Y] * tau)
+    return delta / p[P_STEER_RATIO]
+
+
+@njit(cache=True, error_model="numpy", inline="always")
+def _record_integral(out, n, dt, s):
+    """The integral of the cg's lateral position Y up to t = n dt (trapezoidal on the grid)."""
+    if n == 0:
+        out[0, O_INT_Y] = 0.0
+    else:
+        out[n, O_INT_Y] = out[n - 1, O_INT_Y] + 0.5 * dt * (out[n - 1, O_Y] + s[1])
+
+
+MAX_RATE = 50.0
+"""Body angular rate [rad/s] and wheel velocity relative to the body [m/s] beyond which a run
+has diverged numerically (no physical motion of a road vehicle comes near)."""
+
+
+@njit(cache=True, error_model="numpy", inline="always")
+def end_state(s, p):
+    """How the state ``s`` ends a run (layout.END_*): END_COMPLETED while it may go on."""
+    acc = 0.0
+    for j in range(N_STATE):
+        acc += s[j]
+    if not math.isfinite(acc):
+        return END_NON_FINITE
+    # rates no lorry reaches (a numerical instability grows through them within a few steps,
+    # long before the state overflows): a body turning at 50 rad/s or a wheel moving at 50 m/s
+    # relative to the body
+    if abs(s[8]) > MAX_RATE or abs(s[9]) > MAX_RATE or abs(s[10]) > MAX_RATE:
+        return END_NON_FINITE
+    for i in range(4):
+        if abs(s[S_WHEEL0 + 4 * i + 2]) > MAX_RATE or abs(s[S_WHEEL0 + 4 * i + 3]) > MAX_RATE:
+            return END_NON_FINITE
+    if abs(s[S_ROLL]) > p[P_ROLL_LIMIT]:
+        return END_ROLLED_OVER
+    if abs(s[S_Y] - p[P_TARGET_Y]) > p[P_LATERAL_LIMIT]:
+        return END_LEFT_ROAD
+    return END_COMPLETED
 
 
 @njit(cache=True, error_model="numpy", inline="always")
@@ -703,6 +762,7 @@ def rk4_step(n, dt, s, p, road_z, road_geom, wind_u, wind_w, wind_geom, deck_wx,
     """
     t = n * dt
     half = 0.5 * dt
+    _record_integral(out, n, dt, s)
     _blend(win0, win1, 0.0, win)
     d1 = _steer(p, out, n, 0.0, dt, s)
     vehicle_rhs(t, s, d1, p, road_z, road_geom, wind_u, wind_w, wind_geom, deck_wx, win, deck_geom, k1, out[n])
@@ -727,6 +787,7 @@ def rk4_step(n, dt, s, p, road_z, road_geom, wind_u, wind_w, wind_geom, deck_wx,
 @njit(cache=True, error_model="numpy")
 def record_state(n, dt, s, p, road_z, road_geom, wind_u, wind_w, wind_geom, deck_wx, win, deck_geom, out, k1):
     """Record the output channels of state ``s`` at t = n dt in ``out[n]``."""
+    _record_integral(out, n, dt, s)
     d = _steer(p, out, n, 0.0, dt, s)
     vehicle_rhs(n * dt, s, d, p, road_z, road_geom, wind_u, wind_w, wind_geom, deck_wx, win, deck_geom, k1, out[n])
 
@@ -755,10 +816,15 @@ def integrate_vehicle(s0, p, road_z, road_geom, wind_u, wind_w, wind_geom, n_ste
 
     Returns
     -------
-    out : ndarray (n_steps + 1, N_OUT)
-        Output channels at every time step, including the initial and final states.
+    out : ndarray (n_end + 1, N_OUT)
+        Output channels at every time step, including the initial and final states; a run
+        that ends early (``end``) stops at its last state within the model's range (for a
+        numerical failure, its last finite state).
     state : ndarray (27,)
         Final state.
+    end : int
+        How the run ended (layout.END_*): completed, non-finite state, rolled over (|roll|
+        past ``p[P_ROLL_LIMIT]``) or off the road (|Y - target| past ``p[P_LATERAL_LIMIT]``).
     """
     out = np.zeros((n_steps + 1, N_OUT))
     s = s0.copy()
@@ -774,5 +840,12 @@ def integrate_vehicle(s0, p, road_z, road_geom, wind_u, wind_w, wind_geom, n_ste
     for n in range(n_steps):
         rk4_step(n, dt, s, p, road_z, road_geom, wind_u, wind_w, wind_geom, deck_wx, win, win, deck_geom, out,
                  k1, k2, k3, k4, tmp, win, none)
+        end = end_state(s, p)
+        if end == END_NON_FINITE:
+            return out[: n + 1], s, end
+        if end != END_COMPLETED:
+            record_state(n + 1, dt, s, p, road_z, road_geom, wind_u, wind_w, wind_geom, deck_wx, win, deck_geom,
+                         out, k1)
+            return out[: n + 2], s, end
     record_state(n_steps, dt, s, p, road_z, road_geom, wind_u, wind_w, wind_geom, deck_wx, win, deck_geom, out, k1)
-    return out, s
+    return out, s, END_COMPLETED

@@ -52,7 +52,11 @@ P_DECK_DCOEF = 125              # 5 x 4: its incidence derivatives
 P_DECK_YAW_MIN, P_DECK_YAW_MAX, P_DECK_YAW_SCALE = 145, 146, 147
 P_WIND_RAMP = 148               # time over which the mean wind rises from the onset [s]
 P_TOWERS = 149                  # the tower block (aerodynamics.tower_shielding.TOWER_BLOCK entries)
-N_PARAM = P_TOWERS + 216
+N_TOWER_BLOCK = 216
+P_LAMBDA3 = P_TOWERS + N_TOWER_BLOCK   # driver's trim (integral) gain on the lane offset [rad/(m s)]
+P_ROLL_LIMIT = P_LAMBDA3 + 1    # |roll| beyond which the run ends: the vehicle has rolled over [rad]
+P_LATERAL_LIMIT = P_LAMBDA3 + 2  # |Y - target| beyond which the run ends: off the road [m]
+N_PARAM = P_LAMBDA3 + 3
 
 C_S, C_L, C_P, C_Y, C_R = 0, 1, 2, 3, 4
 
@@ -78,7 +82,16 @@ O_ON_DECK = 43                  # 1.0 when the cg is over the deck
 O_DECK_Z = 44                   # deck vertical displacement under the cg [m]
 O_SR = 45                       # 5 shielding ratios SR_S, SR_L, SR_P, SR_Y, SR_R applied [-]
 O_ZVT = 50                      # head past the nearest tower's downstream boundary z_vt [m]
-N_OUT = 51
+O_INT_Y = 51                    # integral of the cg's lateral position Y over time (the trim driver) [m s]
+N_OUT = 52
+
+# ---- how a run ended (the kernels' status) ----------------------------------------------
+END_COMPLETED = 0               # ran to its last step
+END_NON_FINITE = 1              # the state became NaN or infinite, or diverged (kernel.MAX_RATE): a numerical failure
+END_ROLLED_OVER = 2             # |roll| passed the tipping angle (the model holds no further)
+END_LEFT_ROAD = 3               # the cg left the road (|Y - target| past the limit)
+END_NAMES = {END_COMPLETED: "completed", END_NON_FINITE: "non_finite", END_ROLLED_OVER: "rolled_over",
+             END_LEFT_ROAD: "left_road"}
 
 # ---- deck geometry passed to the kernel on a bridge (coupling.crossing) ---------------
 D_ON = 0                        # 1.0 when a deck exists

@@ -15,8 +15,8 @@ import numpy as np
 
 from ..config.models import CaseConfig
 from . import layout as L
-from .kernel import no_deck, vehicle_rhs
 from .simulate import prepare
+from .stability import state_jacobian
 
 BODY_COORDS = {
     "lateral": L.S_Y,
@@ -39,24 +39,7 @@ class Mode:
 def jacobian(case: CaseConfig, eps: float = 1e-7) -> tuple[np.ndarray, np.ndarray]:
     """Central-difference Jacobian of the state derivative at the static equilibrium."""
     p, road_z, road_geom, wind, s0 = prepare(case, case.seed)
-    p = p.copy()
-    p[L.P_DRIVER_ON] = 0.0
-    n = L.N_STATE
-    J = np.zeros((n, n))
-    dp = np.zeros(n)
-    dm = np.zeros(n)
-    none = np.empty(0)
-    deck = no_deck()
-    for j in range(n):
-        h = eps * max(1.0, abs(s0[j]))
-        sp = s0.copy()
-        sp[j] += h
-        sm = s0.copy()
-        sm[j] -= h
-        vehicle_rhs(0.0, sp, 0.0, p, road_z, road_geom, wind.field_u, wind.field_w, wind.field_geom, *deck, dp, none)
-        vehicle_rhs(0.0, sm, 0.0, p, road_z, road_geom, wind.field_u, wind.field_w, wind.field_geom, *deck, dm, none)
-        J[:, j] = (dp - dm) / (2 * h)
-    return J, s0
+    return state_jacobian(p, road_z, road_geom, wind, s0, eps), s0
 
 
 def natural_modes(case: CaseConfig) -> list[Mode]:

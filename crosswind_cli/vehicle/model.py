@@ -11,6 +11,8 @@ included), by Newton iteration on the kernel's own right-hand side.
 
 from __future__ import annotations
 
+import math
+
 import numpy as np
 from scipy import optimize
 
@@ -29,6 +31,18 @@ class EquilibriumError(ConfigError):
 
 GRAVITY = 9.81
 """Gravitational acceleration g [m/s^2]."""
+
+
+def tipping_angle(vp) -> float:
+    """Static tipping angle atan(b_1 / (h_a + h_1)) [rad]: the roll at which the cg passes over
+    the tyres of one side (the cg stands h_1 above the wheel centres, h_a above the road)."""
+    return math.atan(vp.half_track / (vp.tyre_radius + vp.cg_to_suspension_height))
+
+
+def rollover_angle(case: CaseConfig) -> float:
+    """|Roll| at which a run ends as rolled over [rad] (simulation.rollover_angle)."""
+    given = case.simulation.rollover_angle
+    return float(given) if given is not None else tipping_angle(case.vehicle.parameters)
 
 
 def pack_parameters(case: CaseConfig, wind: WindInput) -> np.ndarray:
@@ -97,7 +111,7 @@ def pack_parameters(case: CaseConfig, wind: WindInput) -> np.ndarray:
 
         tw = case.towers
         head = tw.head_offset if tw.head_offset is not None else 0.5 * vp.reference_length
-        p[L.P_TOWERS : L.P_TOWERS + L.N_PARAM - L.P_TOWERS] = pack_towers(
+        p[L.P_TOWERS : L.P_TOWERS + L.N_TOWER_BLOCK] = pack_towers(
             case.tower_positions(), tw.width, head, tw.shielding, tw.varying_coefficients)
     drv = case.driver
     p[L.P_DRIVER_ON] = 1.0 if drv.enabled else 0.0
@@ -106,6 +120,9 @@ def pack_parameters(case: CaseConfig, wind: WindInput) -> np.ndarray:
     p[L.P_DELAY_STEPS] = round(drv.reaction_time / case.simulation.time_step) if drv.enabled else 0
     p[L.P_TARGET_Y] = drv.target_lateral_position
     p[L.P_STEER_RATIO] = drv.steering_ratio
+    p[L.P_LAMBDA3] = drv.trim_gain if drv.enabled else 0.0
+    p[L.P_ROLL_LIMIT] = rollover_angle(case)
+    p[L.P_LATERAL_LIMIT] = case.simulation.max_lateral_offset
     p[L.P_SEAT : L.P_SEAT + 3] = [vp.seat_x, vp.seat_y, vp.seat_z]
     return p
 
@@ -178,7 +195,10 @@ def static_equilibrium(
     # vehicle starts from its equilibrium on the level road (docs/assumptions.md), and the
     # settling period takes the small transient of the roughness under the wheels.
     level = np.zeros_like(road_z)
-    sol = optimize.root(residual, s0[unknowns], args=(level,), method="hybr", tol=1e-12)
+    for method in ("hybr", "lm"):  # Powell's hybrid method stalls at a few speeds; Levenberg-Marquardt then
+        sol = optimize.root(residual, s0[unknowns], args=(level,), method=method, tol=1e-12)
+        if sol.success and np.max(np.abs(residual(sol.x, level))) <= 1e-6:
+            break
     if not sol.success or np.max(np.abs(residual(sol.x, level))) > 1e-6:
         raise EquilibriumError(
             "vehicle.parameters: the vehicle has no static equilibrium on the road at the start "

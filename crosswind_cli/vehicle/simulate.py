@@ -4,14 +4,16 @@ and safety metrics (thesis 4.6.1, Figure 4.9).
 
 from __future__ import annotations
 
+import dataclasses
 import json
+import math
 import threading
 from collections import OrderedDict
 from dataclasses import dataclass, field
 
 import numpy as np
 
-from ..assessment.safety import SafetyMetrics, assess_safety, load_transfer_ratios
+from ..assessment.safety import SafetyMetrics, assess_safety, load_transfer_ratios, not_assessed
 from ..config.loading import ConfigError
 from ..config.models import CaseConfig
 from ..road.roughness import RoadGrid, build_road
@@ -23,7 +25,7 @@ from .kernel import integrate_vehicle
 from .model import pack_parameters, road_arrays, static_equilibrium
 
 _ROAD_CACHE: OrderedDict[str, RoadGrid] = OrderedDict()
-_ROAD_CACHE_SIZE = 8
+_ROAD_CACHE_SIZE = 32  # a critical sweep's realisations each keep their road while its points run
 _ROAD_LOCK = threading.Lock()
 
 
@@ -80,6 +82,12 @@ class RunResult:
     comfort: object | None = None  # assessment.ride.ComfortResult when comfort is enabled
     bridge: object | None = None  # bridge.buffeting.BridgeRun of a crossing
     iterations: np.ndarray | None = None  # vehicle-bridge iterations per step of a crossing
+    end: int = L.END_COMPLETED  # how the kernel ended the run (layout.END_*)
+
+    @property
+    def status(self) -> str:
+        """How the run ended (assessment.safety.RUN_STATUSES)."""
+        return self.metrics.status
 
     def point_metrics(self) -> dict:
         """The per-point metrics a sweep records: safety, and comfort when evaluated."""
@@ -124,12 +132,33 @@ def wind_field_for(case: CaseConfig, seed: int, min_length: float = 0.0):
     return cached_field(turb, case.wind.mean_speed, length, duration, seed, rngs)
 
 
+def check_time_step(case: CaseConfig, p: np.ndarray | None = None, wind=None, where: str = "") -> float:
+    """The RK4 stability limit of the case's vehicle [s]; a larger ``simulation.time_step``
+    raises ConfigError naming the limit (``vehicle.stability``)."""
+    from .stability import stable_time_step
+
+    if p is None:
+        wind = build_wind_input(case.wind, None)
+        p = pack_parameters(case, wind)
+    limit = stable_time_step(p, wind)
+    dt = case.simulation.time_step
+    if dt > limit:
+        prefix = f"{where}: " if where else ""
+        raise ConfigError(
+            f"{prefix}simulation.time_step: {dt:g} s is beyond the RK4 stability limit {limit:.4g} s of this "
+            f"vehicle (its stiffest mode, at {case.vehicle.speed * 3.6:.4g} km/h); use at most {limit:.4g} s "
+            "(0.001-0.002 s are the tested values)"
+        )
+    return limit
+
+
 def prepare(case: CaseConfig, seed: int, min_length: float = 0.0, road_seed: int | None = None):
     """Pack a case into the kernel's arrays (done once per run, outside the kernel); the wind
     field covers at least ``min_length`` of road [m]; the road draws from ``road_seed`` when
-    given (else from ``seed``)."""
+    given (else from ``seed``). A time step beyond the kernel's stable range is refused."""
     wind = build_wind_input(case.wind, wind_field_for(case, seed, min_length))
     p = pack_parameters(case, wind)
+    check_time_step(case, p, wind)
     road_z, road_geom = road_arrays(road_for(case, seed if road_seed is None else road_seed))
     s0 = static_equilibrium(p, road_z, road_geom, wind, lateral_position=0.0)
     return p, road_z, road_geom, wind, s0
@@ -157,8 +186,9 @@ def simulate(case: CaseConfig, seed: int | None = None, base_dir=None, road_seed
     p, road_z, road_geom, wind, s0 = prepare(case, seed, road_seed=road_seed)
     dt = case.simulation.time_step
     n_steps = int(round(case.end_time() / dt))
-    out, _ = integrate_vehicle(s0, p, road_z, road_geom, wind.field_u, wind.field_w, wind.field_geom, n_steps, dt)
-    return run_result(case, seed, out, s0)
+    out, _, end = integrate_vehicle(s0, p, road_z, road_geom, wind.field_u, wind.field_w, wind.field_geom, n_steps,
+                                    dt)
+    return run_result(case, seed, out, s0, end)
 
 
 def tower_window_mask(case: CaseConfig, body_X: np.ndarray) -> np.ndarray:
@@ -170,7 +200,55 @@ def tower_window_mask(case: CaseConfig, body_X: np.ndarray) -> np.ndarray:
     return mask
 
 
-def run_result(case: CaseConfig, seed: int, out: np.ndarray, s0: np.ndarray) -> RunResult:
+def _first_index(flags: np.ndarray) -> int:
+    idx = np.flatnonzero(flags)
+    return int(idx[0]) if idx.size else -1
+
+
+def assess_run(case: CaseConfig, history: dict[str, np.ndarray], end: int) -> SafetyMetrics:
+    """The safety metrics of a run's histories, and how the run ended (``status``).
+
+    A numerical failure gives no verdict (``failed_numerics``). A vehicle that left its lane
+    (cg offset beyond half of ``assessment.lane_width``) or rolled over before the window
+    is ``lost_before_window``: its verdicts do not measure the gust or the tower and are not
+    counted. Within the window, rolling over is overturning (the run ends there, so the
+    LTRs are those up to then) and leaving the lane a course deviation.
+    """
+    t = history["t"]
+    t_end = float(t[-1])
+    if end == L.END_NON_FINITE:
+        return not_assessed("failed_numerics", t_end)
+    lateral = history["lateral_displacement"]
+    window = case.window_bounds()
+    if case.assessment.window == "towers":
+        sel = tower_window_mask(case, history["body_X"])
+    else:
+        sel = (t >= window[0] - 1e-12) & (t <= window[1] + 1e-12)
+    i_lane = _first_index(np.abs(lateral) > 0.5 * case.assessment.lane_width)
+    i_event = i_lane
+    if end in (L.END_ROLLED_OVER, L.END_LEFT_ROAD) and i_event < 0:
+        i_event = t.size - 1
+    t_lost = float(t[i_event]) if i_event >= 0 else math.nan
+    i_entry = _first_index(sel)
+    if i_entry < 0 or (0 <= i_event < i_entry):
+        return not_assessed("lost_before_window", t_end, t_lost)
+    metrics = assess_safety(t, lateral, history["yaw"], history["wheel_Fz"], window, case.assessment.thresholds,
+                            mask=sel, wind=history["wind_Y"], reference=case.assessment.deviation_reference)
+    status = "ok"
+    changes: dict = {}
+    in_window = i_event >= 0 and sel[: i_event + 1].any() and (sel[i_event] or i_event == t.size - 1)
+    if end == L.END_ROLLED_OVER:
+        status = "rolled_over"
+        if in_window and not metrics.overturning:
+            changes |= {"overturning": True, "time_overturning": t_end}
+    elif i_lane >= 0 or end == L.END_LEFT_ROAD:
+        status = "left_lane"
+        if in_window and not metrics.course_deviation:
+            changes |= {"course_deviation": True, "time_course_deviation": t_lost}
+    return dataclasses.replace(metrics, status=status, time_lost=t_lost, **changes)
+
+
+def run_result(case: CaseConfig, seed: int, out: np.ndarray, s0: np.ndarray, end: int = L.END_COMPLETED) -> RunResult:
     """Histories, safety metrics and (when on) comfort of the kernel's output channels."""
     history = {name: out[:, col] for name, (col, _, _) in HISTORY_CHANNELS.items()}
     if case.towers is not None:
@@ -179,25 +257,19 @@ def run_result(case: CaseConfig, seed: int, out: np.ndarray, s0: np.ndarray) -> 
     history["ltr_f"] = ltr_f
     history["ltr_r"] = ltr_r
     history["ltr_v"] = ltr_v
-    lateral = history["body_Y"] - s0[L.S_Y]
-    history["lateral_displacement"] = lateral
-    window = case.window_bounds()
-    mask = None
-    if case.assessment.window == "towers":
-        mask = tower_window_mask(case, history["body_X"])
-        if not mask.any():
-            # the vehicle never reached a tower (it lost its course before): its state over
-            # the nominal window's time is assessed (docs/assumptions.md)
-            mask = None
-    metrics = assess_safety(history["t"], lateral, history["yaw"], history["wheel_Fz"], window, case.assessment.thresholds,
-                            mask=mask, wind=history["wind_Y"])
+    history["lateral_displacement"] = history["body_Y"] - s0[L.S_Y]
+    metrics = assess_run(case, history, end)
     comfort = None
     if case.comfort.enabled:
-        from ..assessment.ride import assess_comfort
+        from ..assessment.ride import assess_comfort, comfort_not_evaluated
 
-        comfort = assess_comfort(history["t"], history["body_X"], history["seat_ay"], history["seat_az"],
-                                 history["steer"], case.comfort)
-    return RunResult(out=out, seed=seed, window=window, metrics=metrics, history=history, comfort=comfort)
+        if metrics.status == "ok" and end == L.END_COMPLETED:
+            comfort = assess_comfort(history["t"], history["body_X"], history["seat_ay"], history["seat_az"],
+                                     history["steer"], case.comfort)
+        else:
+            comfort = comfort_not_evaluated(metrics.status)
+    return RunResult(out=out, seed=seed, window=case.window_bounds(), metrics=metrics, history=history,
+                     comfort=comfort, end=end)
 
 
 HISTORY_UNITS = {name: unit for name, (_, unit, _) in (HISTORY_CHANNELS | TOWER_CHANNELS).items()} | {

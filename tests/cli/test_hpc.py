@@ -22,7 +22,7 @@ from tests.conftest import CONFIGS, ROOT, STUDIES
 
 SMALL_TOWER = ["--set", "sweep.outer.values=[15, 25, 30]", "--set",
                "sweep.vehicle_speed={start: 60 km/h, stop: 100 km/h, step: 20 km/h}", "--set", "sweep.resolution=5 km/h",
-               "--no-progress"]
+               "--set", "sweep.realisations=2", "--no-progress"]
 SMALL_FRAGILITY = ["--set", "sweep.wind.values=[10, 14]", "--set", "sweep.vehicle_speeds=[80 km/h]", "--set",
                    "sweep.realisations=6", "--no-progress"]
 

@@ -13,7 +13,7 @@ from crosswind_cli.config.towers import ShieldingSet
 from tests.conftest import CONFIGS
 
 SMALL = ["--set", "sweep.outer.values=[15, 25]", "--set", "sweep.vehicle_speed={start: 60 km/h, stop: 100 km/h, "
-         "step: 20 km/h}", "--set", "sweep.resolution=5 km/h", "--no-progress"]
+         "step: 20 km/h}", "--set", "sweep.resolution=5 km/h", "--set", "sweep.realisations=2", "--no-progress"]
 
 
 def test_tower_sweep_writes_tower_and_ground_groups(tmp_path):
@@ -29,12 +29,50 @@ def test_tower_sweep_writes_tower_and_ground_groups(tmp_path):
             np.testing.assert_array_equal(f["critical/wind.mean_speed"][:], [15.0, 25.0])
             np.testing.assert_array_equal(f["critical_ground/gust_speed"][:], [15.0, 25.0])
             assert f["points/max_wind_in_window"].attrs["units"] == "m/s"
-            assert "points_ground" in f
+            assert "points_ground" in f and "points_no_tower" in f
+            assert f["critical_no_tower"].attrs["label"].startswith("the same without the tower")
+            assert f["critical"].attrs["realisations"] == 2
+            assert f["critical/accident_vehicle_speed_course_deviation_realisations"].shape == (2, 2)
+            # at 25 m/s the thesis's driver loses the lorry before the tower at every speed: 'lost', not a verdict
+            assert list(f["critical/status_lost"].asstr()[:]) == ["none_in_range", "at_range_start"]
+            assert np.isnan(f["critical/accident_vehicle_speed_course_deviation"][1])
+            status = f["points/status"].asstr()[:]
+            assert set(status) <= {"ok", "left_lane", "rolled_over", "lost_before_window"}
+            assert np.all(np.isnan(f["points/max_abs_ltr_v"][:][status == "lost_before_window"]))
             outs.append({k: f[k][:] for k in ("critical/accident_vehicle_speed_course_deviation",
+                                               "critical_no_tower/accident_vehicle_speed_course_deviation",
                                                "critical_ground/accident_vehicle_speed_overturning",
                                                "points/max_lateral", "points_ground/max_abs_ltr_v")})
+        assert "lost" in res.output and "without the tower" in res.output
     for k in outs[0]:
         np.testing.assert_array_equal(outs[0][k], outs[1][k])
+    plots = tmp_path / "plots"
+    res = CliRunner().invoke(app, ["plot", str(tmp_path / "t1.h5"), "-o", str(plots)])
+    assert res.exit_code == 0, res.output
+    assert (plots / "accident_speed_comparison.png").stat().st_size > 10_000
+
+
+def test_run_refuses_a_time_step_beyond_the_stability_limit(tmp_path):
+    out = tmp_path / "r.h5"
+    res = CliRunner().invoke(app, ["run", str(CONFIGS / "ground.yaml"), "--set", "simulation.time_step=0.01",
+                                   "--set", "wind.gust.speed=0", "--set", "road={kind: smooth}", "-o", str(out)])
+    assert res.exit_code == 2, res.output
+    assert "ground.yaml" in res.output and "simulation.time_step" in res.output and "0.009" in res.output
+    assert "Traceback" not in res.output and not out.exists()
+    res = CliRunner().invoke(app, ["sweep", str(CONFIGS / "ground.yaml"), "--set", "simulation.time_step=0.01",
+                                   "-o", str(out), "--no-progress"])
+    assert res.exit_code == 2 and "stability limit" in res.output and not out.exists()
+    assert not (tmp_path / "r.h5.journal").exists()
+
+
+def test_run_reports_a_lost_vehicle(tmp_path):
+    out = tmp_path / "r.h5"
+    res = CliRunner().invoke(app, ["run", str(CONFIGS / "tower.yaml"), "--set", "wind.mean_speed=25", "-o", str(out)])
+    assert res.exit_code == 0, res.output
+    assert "lost_before_window" in res.output and "accidents" not in res.output
+    with h5py.File(out) as f:
+        assert f["assessment"].attrs["status"] == "lost_before_window"
+        assert not f["assessment/course_deviation"][()]
 
 
 def test_validate_counts_the_comparison_points():

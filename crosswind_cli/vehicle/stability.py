@@ -1,0 +1,106 @@
+"""The largest time step the vehicle's RK4 kernel is stable at (thesis 4.6.1 integrates the
+lorry by fixed-step fourth-order Runge-Kutta).
+
+An explicit RK4 step multiplies each linear mode exp(lambda t) by the stability polynomial
+R(z) = 1 + z + z^2/2 + z^3/6 + z^4/24 with z = lambda dt; the step is stable while
+|R(lambda dt)| <= 1 for every eigenvalue lambda of the linearised system (e.g. Hairer and
+Wanner, *Solving Ordinary Differential Equations II*, IV.2). The eigenvalues come from the
+Jacobian of the kernel's own right-hand side at its static equilibrium on a level road
+(driver off), by central differences. The stiffest of the lorry's modes is the lateral
+motion of a wheel on its suspension (a real eigenvalue near -300 1/s for Table 4.2, giving
+a limit near 0.0093 s); it barely depends on the forward speed.
+
+Beyond the limit the state grows without bound within a fraction of a second; the limit is
+a property of the inputs, so a config with a larger time step is refused before it runs.
+"""
+
+from __future__ import annotations
+
+import functools
+
+import numpy as np
+
+from . import layout as L
+from .kernel import no_deck, vehicle_rhs
+
+
+def state_jacobian(p, road_z, road_geom, wind, s0, eps: float = 1e-7) -> np.ndarray:
+    """Central-difference Jacobian d(ds/dt)/ds of the kernel at state ``s0``, driver off."""
+    p = p.copy()
+    p[L.P_DRIVER_ON] = 0.0
+    n = L.N_STATE
+    J = np.zeros((n, n))
+    dp = np.zeros(n)
+    dm = np.zeros(n)
+    none = np.empty(0)
+    deck = no_deck()
+    for j in range(n):
+        h = eps * max(1.0, abs(s0[j]))
+        sp = s0.copy()
+        sp[j] += h
+        sm = s0.copy()
+        sm[j] -= h
+        vehicle_rhs(0.0, sp, 0.0, p, road_z, road_geom, wind.field_u, wind.field_w, wind.field_geom, *deck, dp, none)
+        vehicle_rhs(0.0, sm, 0.0, p, road_z, road_geom, wind.field_u, wind.field_w, wind.field_geom, *deck, dm, none)
+        J[:, j] = (dp - dm) / (2 * h)
+    return J
+
+
+def rk4_amplification(z: np.ndarray) -> np.ndarray:
+    """|R(z)| of the classical RK4 method [-]."""
+    return np.abs(1 + z + z**2 / 2 + z**3 / 6 + z**4 / 24)
+
+
+def rk4_step_limit(eigenvalues: np.ndarray) -> float:
+    """Largest dt [s] with |R(lambda dt)| <= 1 for every decaying eigenvalue [1/s].
+
+    Eigenvalues with a positive real part (a mode that grows in the physics itself, such as
+    the neutral yaw of a vehicle without a driver) and near-zero ones set no limit.
+    """
+    best = np.inf
+    for lam in np.asarray(eigenvalues, dtype=complex):
+        if abs(lam) < 1e-6 or lam.real > 1e-9:
+            continue
+        # along the ray z = h lambda, the first h where |R| exceeds 1 (RK4's region reaches
+        # |z| <= 2.79 on the real axis and 2.83 on the imaginary one: scan to 3.2)
+        hs = np.linspace(0.0, 3.2 / abs(lam), 641)[1:]
+        bad = np.flatnonzero(rk4_amplification(hs * lam) > 1.0 + 1e-12)
+        if not bad.size:
+            continue
+        lo = hs[bad[0] - 1] if bad[0] > 0 else 0.0
+        hi = hs[bad[0]]
+        for _ in range(40):
+            mid = 0.5 * (lo + hi)
+            if rk4_amplification(np.array([mid * lam]))[0] > 1.0 + 1e-12:
+                hi = mid
+            else:
+                lo = mid
+        best = min(best, lo)
+    return float(best)
+
+
+@functools.lru_cache(maxsize=64)
+def _limit_of(p_bytes: bytes, wind_key: tuple) -> float:
+    from ..wind.inputs import WindInput
+    from .model import static_equilibrium
+
+    p = np.frombuffer(p_bytes, dtype=np.float64).copy()
+    # a level road and the wind before any gust or ramp: the equilibrium the run starts from
+    (side,) = wind_key
+    wind = WindInput(side=side, mean_speed=0.0, vertical_speed=0.0, gust_speed=0.0, gust_on=0.0, gust_off=-1.0,
+                     field_u=np.zeros((1, 1)), field_w=np.zeros((1, 1)), field_geom=np.array([0.0, 1.0, 0.0, 1.0]))
+    road_z = np.zeros((1, 2))
+    road_geom = np.array([0.0, 1000.0, 0.0, 1.0])
+    s0 = static_equilibrium(p, road_z, road_geom, wind, lateral_position=0.0)
+    J = state_jacobian(p, road_z, road_geom, wind, s0)
+    keep = [i for i in range(L.N_STATE) if i != L.S_X]
+    return rk4_step_limit(np.linalg.eigvals(J[np.ix_(keep, keep)]))
+
+
+def stable_time_step(p: np.ndarray, wind) -> float:
+    """The RK4 stability limit of the time step [s] for the packed parameters ``p`` (cached)."""
+    q = np.array(p, dtype=np.float64)
+    # the limit is that of the still air at the start: no gust, no field
+    for k in (L.P_GUST_SPEED, L.P_FIELD_ON, L.P_WIND_MEAN, L.P_WIND_VERT):
+        q[k] = 0.0
+    return _limit_of(q.tobytes(), (float(wind.side),))
