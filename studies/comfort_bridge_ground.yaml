@@ -37,6 +37,8 @@ thesis:
   slight_difference: 0.15
   spectrum_speed_kmh: 60
 discussion: |
+  Every run here keeps its lane (the table's status column), so every comfort value is a
+  ride's, not an accident's (cw reports none for a run that leaves its lane).
   Figure 6.36 is a plot; its trends are checked. "Slight differences" is read as at most
   15 % in a_v, and "rises with speed" as a Spearman rank correlation above 0.8. The ground
   runs use the ground coefficient set throughout; on the bridge the deck set applies over

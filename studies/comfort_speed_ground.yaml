@@ -36,9 +36,10 @@ discussion: |
   coherence decay or spacing, nor the seat model (cw evaluates the kinematic acceleration
   of the seat point, no cushion); the values chosen are in the study's config and in
   docs/assumptions.md, and the weighted values depend on them while the trends with speed
-  do not. The lateral value does not level off here: it keeps rising with speed, and at
-  the highest speed the table's safety columns show the driver losing the lorry in this
-  wind realisation (the vehicle leaves its lane), which makes that point's comfort value a
-  measure of an accident rather than of a ride. The light, high-sided lorry of Table 4.2
-  has little tyre force in reserve against the gusts at that speed; the thesis reports
-  comfort values only.
+  do not. The lateral value does not level off here: it keeps rising with speed up to
+  90 km/h. At 100 km/h the driver loses the lorry in this wind realisation: it leaves its
+  lane (and then the road), so cw reports no comfort for that run ('not evaluated:
+  left_lane') instead of a number that would measure an accident rather than a ride; the
+  thesis's category at 100 km/h therefore cannot be compared. The light, high-sided lorry
+  of Table 4.2 has little tyre force in reserve against the gusts at that speed; the thesis
+  reports comfort values only.

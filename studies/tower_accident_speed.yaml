@@ -63,11 +63,13 @@ discussion: |
   thesis's driver cannot hold a lane in such winds, and neither can cw's trim driver. At
   15 m/s the tower brings the course deviation down to about 100 km/h against about 130 km/h
   for the same window without the tower, which is what the tower adds; course deviation
-  still comes before overturning, as the thesis finds. Against the ground's sudden 0.5 s gust
-  of the same speed the tower's first accident is no longer always lower: at 15 m/s the
-  ground's axle overturning (the band of LTR_f and LTR_r, on a road in line without a driver)
-  comes at a lower median speed than the tower's course deviation (the finding's evidence
-  gives the numbers). The comparison mixes three differences (the steady wind against a
-  gust, the driver, the coefficient set), which is why cw now also reports the no-tower
+  still comes before overturning, as the thesis finds. Counting the accidents the thesis
+  counts (overturning and course deviation) and the loss of the lorry, the tower's first
+  comes at or below the ground's under the sudden 0.5 s gust of the same speed at every
+  wind (the finding gives the numbers). Counting the axle and wheel criteria too, it does
+  not: on the ground the axle overturning (LTR_f or LTR_r, on a road in line without a
+  driver) comes at lower median speeds (the last finding's evidence). The
+  comparison mixes three differences (the steady wind against a gust, the driver, the
+  coefficient set), which is why cw now also reports the no-tower
   baseline. The thesis's accident gust speed of 23.36 m/s at 80 km/h comes from its
   turbulent realisation of 8.6.1 (studies/tower_passage.md) and is not a value of this table.

@@ -29,11 +29,11 @@ from ..bridge.newmark import (
 from ..bridge.shape_functions import hermite_cubic
 from ..vehicle.kernel import end_state, grid_cell, record_state, rk4_step
 from ..vehicle.layout import (
-    END_COMPLETED,
-    END_NON_FINITE,
     D_LANE_Y,
     D_SURFACE_DZ,
     D_X0,
+    END_COMPLETED,
+    END_NON_FINITE,
     N_OUT,
     N_STATE,
     N_WINDOW_COLS,

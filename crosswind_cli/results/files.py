@@ -147,9 +147,9 @@ def write_fragility_group(f, frag: dict) -> None:
     write_dataset(g, "vehicle_speed_kmh", np.array(frag["vehicle_speeds"]) * 3.6, "km/h", "vehicle speed of each row")
     write_dataset(g, "wind", np.array(frag["winds"], dtype=float), swept_units(frag["wind_path"]),
                   f"the wind parameter {frag['wind_path']}, one column each")
-    for key, what in (("valid", "realisations whose verdicts count, (vehicle, wind): the probabilities' n"),
-                      ("lost", "realisations lost before the window (left the lane or rolled over), (vehicle, wind)"),
-                      ("failed", "realisations that failed numerically, (vehicle, wind)")):
+    for key, what in (("n_valid", "realisations whose verdicts count, (vehicle, wind): the accident probabilities' n"),
+                      ("n_lost", "realisations lost before the window (left the lane or rolled over), (vehicle, wind)"),
+                      ("n_failed", "realisations that failed numerically, (vehicle, wind)")):
         if key in frag:
             write_dataset(g, key, np.asarray(frag[key], dtype=np.int64), "1", what)
     for c in frag["criteria"]:

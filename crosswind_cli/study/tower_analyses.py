@@ -164,6 +164,20 @@ def tower_passage(case, raw, thesis, base_dir, jobs) -> StudyResult:
     return res
 
 
+def _at_or_below(statement: str, winds, tower: np.ndarray, ground: np.ndarray) -> Finding:
+    """Whether the tower's first accident speeds [km/h] are at or below the ground's wherever
+    the tower has one (inf: none)."""
+    reached = np.isfinite(tower)
+
+    def text(v):
+        return fmt(float(v)) if math.isfinite(v) else "none"
+
+    return Finding(statement,
+                   bool(reached.any()) and all(bool(a <= g) for a, g in zip(tower[reached], ground[reached], strict=True)),
+                   "tower vs ground [km/h]: " + ", ".join(f"{fmt(w)} m/s: {text(a)} vs {text(g)}"
+                                                          for w, a, g in zip(winds, tower, ground, strict=True)))
+
+
 @analysis("tower_accident_speed")
 def tower_accident_speed(case, raw, thesis, base_dir, jobs) -> StudyResult:
     from ..results.show import critical_table
@@ -193,8 +207,8 @@ def tower_accident_speed(case, raw, thesis, base_dir, jobs) -> StudyResult:
 
     crits = list(tower["criteria"])
 
-    def first_accident(table):
-        return np.min(np.vstack([speeds(table, c) for c in crits]), axis=0)
+    def first_accident(table, which):
+        return np.min(np.vstack([speeds(table, c) for c in which if f"accident_vehicle_speed_{c}" in table]), axis=0)
 
     cd, ot = speeds(tower, "course_deviation"), speeds(tower, "overturning")
     have = np.isfinite(cd)
@@ -204,8 +218,9 @@ def tower_accident_speed(case, raw, thesis, base_dir, jobs) -> StudyResult:
     ot_first = [bool(a < b) for a, b in zip(g_ot[have_g], g_cd[have_g], strict=True)]
     at_start = [bool(tower["status_course_deviation"][i] == "at_range_start") for i in range(len(winds))]
     differs = [i for i in range(len(winds)) if cell(tower, "course_deviation", i) != cell(no_tower, "course_deviation", i)]
-    ft, fg = first_accident(tower), first_accident(ground)
-    reached = np.isfinite(ft)
+    thesis_kinds = ("overturning", "course_deviation", "lost")
+    ft2, fg2 = first_accident(tower, thesis_kinds), first_accident(ground, thesis_kinds)
+    ft, fg = first_accident(tower, crits + ["lost"]), first_accident(ground, crits)
     res.findings += [
         Finding("passing a tower, course deviation comes before overturning",
                 bool(have.any()) and all(cd_first),
@@ -223,12 +238,11 @@ def tower_accident_speed(case, raw, thesis, base_dir, jobs) -> StudyResult:
                 "gust speeds with an overturning (overturning vs course deviation): " + ", ".join(
                     f"{fmt(w)} m/s: {cell(ground, 'overturning', i)} vs {cell(ground, 'course_deviation', i)} km/h"
                     for i, (w, h_) in enumerate(zip(winds, have_g, strict=True)) if h_)),
-        Finding("where the lorry reaches the tower, its first accident (any criterion) comes at or below the "
-                "ground's first under the same wind speed",
-                bool(reached.any()) and all(bool(a <= g) for a, g in zip(ft[reached], fg[reached], strict=True)),
-                "first accident, tower vs ground [km/h]: " + ", ".join(
-                    f"{fmt(w)} m/s: {fmt(float(a)) if math.isfinite(a) else 'none'} vs "
-                    f"{fmt(float(g)) if math.isfinite(g) else 'none'}" for w, a, g in zip(winds, ft, fg, strict=True))),
+        _at_or_below("passing the tower the first overturning, course deviation or loss of the lorry comes at or "
+                     "below the ground's first overturning or course deviation under the same wind speed (8.6.4)",
+                     winds, ft2, fg2),
+        _at_or_below("counting every criterion (the axle and wheel ones too), the first accident passing the tower "
+                     "comes at or below the ground's first", winds, ft, fg),
     ]
 
     def column(table, c):

@@ -23,8 +23,8 @@ from typing import Any
 
 import numpy as np
 
-from ..config.loading import ConfigError
 from ..assessment.safety import ASSESSED_STATUSES
+from ..config.loading import ConfigError
 from ..config.models import CaseConfig, FragilitySweep
 from .points import Point, make_point, parameter_values
 from .seeds import point_seed
@@ -130,7 +130,7 @@ def aggregate(case: CaseConfig, points: list[Point], metrics: list[dict[str, Any
         raise ValueError("a fragility table needs every realisation of every (vehicle, wind) pair")
     from scipy.stats import norm
 
-    out["valid"], out["lost"], out["failed"] = valid, lost, failed
+    out["n_valid"], out["n_lost"], out["n_failed"] = valid, lost, failed
     # 'lost': the probability that the vehicle leaves its lane (or rolls over) before the window,
     # among all realisations but the numerical failures
     counts["lost"] = lost
@@ -176,8 +176,8 @@ def fragility_table(frag: dict[str, Any]) -> str:
     note = (f"lognormal fragility from {frag['realisations']} turbulent realisations per point, "
             f"{frag['wind_path']} {', '.join(f'{w:g}' for w in frag['winds'])}")
     text = note + "\n" + format_table(headers, rows)
-    lost = np.asarray(frag.get("lost", 0))
-    failed = np.asarray(frag.get("failed", 0))
+    lost = np.asarray(frag.get("n_lost", 0))
+    failed = np.asarray(frag.get("n_failed", 0))
     if lost.sum() or failed.sum():
         per = "; ".join(f"{v * 3.6:g} km/h: " + ", ".join(f"{int(n)} at {w:g}" for n, w in zip(lost[a], frag["winds"],
                                                                                              strict=True) if n)

@@ -22,9 +22,9 @@ from typing import Any
 
 import numpy as np
 
+from ..assessment.safety import ASSESSED_STATUSES
 from ..config.loading import ConfigError
 from ..config.models import CaseConfig, CriticalSweep, GridSweep
-from ..assessment.safety import ASSESSED_STATUSES
 from .execution import run_points
 from .points import Point, make_point, parameter_values, range_values
 from .seeds import point_seed

@@ -236,14 +236,13 @@ def assess_run(case: CaseConfig, history: dict[str, np.ndarray], end: int) -> Sa
                             mask=sel, wind=history["wind_Y"], reference=case.assessment.deviation_reference)
     status = "ok"
     changes: dict = {}
-    in_window = i_event >= 0 and sel[: i_event + 1].any() and (sel[i_event] or i_event == t.size - 1)
     if end == L.END_ROLLED_OVER:
         status = "rolled_over"
-        if in_window and not metrics.overturning:
+        if sel[-1] and not metrics.overturning:  # it rolled over inside the window
             changes |= {"overturning": True, "time_overturning": t_end}
     elif i_lane >= 0 or end == L.END_LEFT_ROAD:
         status = "left_lane"
-        if in_window and not metrics.course_deviation:
+        if sel[i_event] and not metrics.course_deviation:  # it left its lane inside the window
             changes |= {"course_deviation": True, "time_course_deviation": t_lost}
     return dataclasses.replace(metrics, status=status, time_lost=t_lost, **changes)
 

@@ -46,6 +46,8 @@ def test_tower_sweep_writes_tower_and_ground_groups(tmp_path):
         assert "lost" in res.output and "without the tower" in res.output
     for k in outs[0]:
         np.testing.assert_array_equal(outs[0][k], outs[1][k])
+    shown = CliRunner().invoke(app, ["show", str(tmp_path / "t1.h5")])
+    assert shown.exit_code == 0 and "over 2 realisations" in shown.output and "lost" in shown.output
     plots = tmp_path / "plots"
     res = CliRunner().invoke(app, ["plot", str(tmp_path / "t1.h5"), "-o", str(plots)])
     assert res.exit_code == 0, res.output

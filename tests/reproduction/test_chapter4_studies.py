@@ -67,9 +67,12 @@ def test_driver_calibration_needs_the_steering_ratio():
 def test_comfort_against_speed():
     r = study_result(STUDIES / "comfort_speed_ground.yaml", jobs=2)
     for start in ("the total FWRMSA a_v rises", "the vertical FWRMSA a_wz rises", "the vertical direction dominates",
-                  "at 20 km/h the ride", "at 100 km/h the ride"):
+                  "at 20 km/h the ride"):
         f = _finding(r, start)
         assert f.holds, (f.statement, f.evidence)
+    # at 100 km/h the lorry leaves its lane in this wind realisation: no comfort value (part 7)
+    assert r.summary["not_evaluated_kmh"] == [100.0]
+    assert "not evaluated" in _finding(r, "at 100 km/h the ride").evidence
 
 
 def test_comfort_spectra():

@@ -15,11 +15,12 @@ def test_tower_accident_speed_figure_8_28():
     for start in ("passing a tower, course deviation comes before overturning",
                   "the course-deviation accident speed is a speed within the range",
                   "the tower changes the course-deviation column",
-                  "on the open ground overturning comes before course deviation"):
+                  "on the open ground overturning comes before course deviation",
+                  "passing the tower the first overturning, course deviation or loss of the lorry comes at or below"):
         f = _finding(r, start)
         assert f.holds, (f.statement, f.evidence)
-    # the note says where the thesis's "tower below ground" no longer holds (the ground's axle
-    # overturning under the sudden gust); not asserted
+    # counting the axle and wheel criteria too the note says where "tower below ground" no longer holds
+    # (the ground's axle overturning under the sudden gust); not asserted
     # at 25 and 30 m/s the thesis's driver loses the lorry before the tower at every speed
     assert r.summary["tower"]["lost"][3:] == [20.0, 20.0]
     assert r.summary["tower"]["course_deviation"][1] > 20.0

@@ -16,7 +16,12 @@ from crosswind_cli.sweep.studies import quantile_speeds, run_sweep
 from crosswind_cli.vehicle import layout as L
 from crosswind_cli.vehicle.kernel import integrate_vehicle
 from crosswind_cli.vehicle.model import tipping_angle
-from crosswind_cli.vehicle.simulate import assess_run, check_time_step, prepare, run_result, simulate
+from crosswind_cli.vehicle.simulate import (
+    assess_run,
+    check_time_step,
+    prepare,
+    simulate,
+)
 from crosswind_cli.vehicle.stability import rk4_step_limit
 
 from ..conftest import CONFIGS
