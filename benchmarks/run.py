@@ -222,8 +222,19 @@ def timed(cmd: list[str], env: dict | None = None) -> float:
     return time.perf_counter() - t0
 
 
+def cpu_model() -> str:
+    """The processor's model name as lscpu reports it (/proc/cpuinfo), else platform's."""
+    try:
+        for line in Path("/proc/cpuinfo").read_text().splitlines():
+            if line.lower().startswith("model name"):
+                return line.split(":", 1)[1].strip()
+    except OSError:
+        pass
+    return platform.processor() or "unknown processor"
+
+
 def main() -> None:
-    print(f"machine: {platform.machine()}, {os.cpu_count()} cores, {platform.processor() or 'cpu'}; "
+    print(f"machine: {platform.machine()}, {os.cpu_count()} cores, {cpu_model()}; "
           f"Python {platform.python_version()}")
     with tempfile.TemporaryDirectory() as cache:
         env = dict(os.environ, NUMBA_CACHE_DIR=cache)
@@ -238,14 +249,14 @@ def main() -> None:
         cmd = CW + ["sweep", "configs/ground.yaml", "-o", str(Path(out) / "g.h5"), "--no-progress"]
         timed(cmd)  # warm the cache
         best = min(timed(cmd) for _ in range(2))
-    print(f"`cw sweep configs/ground.yaml` (Figure 4.30, 10 road realisations, all cores), warm wall time: "
+    print(f"`cw sweep configs/ground.yaml` (Figure 4.30, 30 road realisations, all cores), warm wall time: "
           f"{best:.2f} s")
     with tempfile.TemporaryDirectory() as out:
         cmd = CW + ["sweep", "configs/tower.yaml", "-o", str(Path(out) / "t.h5"), "--no-progress"]
         timed(cmd)  # warm the cache
         demo = timed(cmd)
-    print(f"the demo, `cw sweep configs/tower.yaml` (Figure 8.28: tower, no tower and ground, 10 road "
-          f"realisations each, all cores), warm wall time: {demo:.1f} s")
+    print(f"the demo, `cw sweep configs/tower.yaml` (Figure 8.28: tower and no tower with 10 road realisations, "
+          f"the ground with 30, all cores), warm wall time: {demo:.1f} s")
     print(f"modal Newmark-beta, 50 modes: {modal_newmark_us_per_step():.2f} us per step")
     print(f"bridge alone, 100 s of buffeting + self-excited loads at dt = 1 ms, 50 modes (field and modes cached): "
           f"{bridge_buffeting_seconds():.2f} s")
