@@ -2,8 +2,10 @@
 
 Bad input of any kind exits with code 2 and a one-line-per-problem message naming the
 file, the key path and the problem, before any output file is created. A valid run that
-cannot be completed (the vehicle-bridge iteration not converging) exits with code 3, also
-without output.
+cannot be completed (the vehicle-bridge iteration not converging, a numerical failure)
+exits with code 3, also without output. An output the file system refuses (a full disk, a
+read-only folder) exits with code 4, leaving nothing partial; a sweep then keeps its
+journal, so that ``--resume`` completes it once there is room.
 """
 
 from __future__ import annotations
@@ -17,7 +19,7 @@ from typing import Annotated
 import typer
 
 from .. import __version__
-from ..config.loading import ConfigError, SimulationError
+from ..config.loading import ConfigError, OutputError, SimulationError
 
 app = typer.Typer(
     name="cw",
@@ -59,6 +61,11 @@ def user_errors(func):
             _fail(str(exc))
         except SimulationError as exc:
             _fail(f"the run failed: {exc}", 3)
+        except OutputError as exc:
+            _fail(str(exc), 4)
+        except OSError as exc:  # any other refusal of the file system, named, without a traceback
+            where = exc.filename or "output"
+            _fail(f"{where}: {exc.strerror or exc}", 4)
         except KeyboardInterrupt:
             typer.echo("interrupted", err=True)
             raise typer.Exit(130) from None
@@ -66,12 +73,48 @@ def user_errors(func):
     return wrapper
 
 
-def _check_output(path: Path) -> None:
+def _check_output(path: Path, inputs=()) -> None:
+    """Refuse an output path that is a folder, not a regular file (a device, a pipe), or one
+    of the command's inputs (the config, a file it names, a shard being merged)."""
+    import os
+    import stat
+
     if path.exists() and path.is_dir():
         raise ConfigError(f"{path}: output path is a folder")
+    if path.exists() and not stat.S_ISREG(os.stat(path).st_mode):
+        raise ConfigError(f"{path}: output path is not a regular file (a device, a pipe or a socket); "
+                          "give a file path")
     parent = path.parent if str(path.parent) else Path(".")
     if parent.exists() and not parent.is_dir():
         raise ConfigError(f"{path}: output folder {parent} is not a folder")
+    if path.exists():
+        for source in inputs:
+            source = Path(source)
+            with contextlib.suppress(OSError):
+                if source.exists() and os.path.samefile(source, path):
+                    raise ConfigError(f"{path}: the output would overwrite an input of this command ({source}); "
+                                      "give another output path")
+
+
+def _config_inputs(config: Path, raw) -> list[Path]:
+    """The config file and every existing file its values name (relative to its folder)."""
+    found = [config]
+
+    def walk(node):
+        if isinstance(node, dict):
+            for v in node.values():
+                walk(v)
+        elif isinstance(node, list):
+            for v in node:
+                walk(v)
+        elif isinstance(node, str) and len(node) < 4096 and ("/" in node or "." in node):
+            candidate = Path(node) if Path(node).is_absolute() else config.parent / node
+            with contextlib.suppress(OSError, ValueError):
+                if candidate.is_file():
+                    found.append(candidate)
+
+    walk(raw)
+    return found
 
 
 @contextlib.contextmanager
@@ -116,7 +159,7 @@ def config_show(config: ConfigArg, set_: SetOption = None) -> None:
     """Print the fully resolved config (defaults filled, presets inlined) as YAML."""
     from ..config.loading import resolved_yaml
 
-    case, _ = _load(config, set_)
+    case, raw = _load(config, set_)
     typer.echo(resolved_yaml(case), nl=False)
 
 
@@ -149,8 +192,8 @@ def run(
     from ..results.files import write_run
     from ..vehicle.simulate import simulate
 
-    case, _ = _load(config, set_)
-    _check_output(output)
+    case, raw = _load(config, set_)
+    _check_output(output, _config_inputs(config, raw))
     if case.vehicle is None:
         from ..bridge.buffeting import simulate_bridge
         from ..results.files import write_bridge_run
@@ -226,6 +269,20 @@ class _Progress:
             sys.stderr.write("\n")
 
 
+def check_jobs(jobs: int) -> int:
+    """``-j``: joblib's convention, 0 or -1 all cores, -2 all but one, ...; a count below
+    that, or no core left, is refused; more workers than cores are run with a warning."""
+    import os
+
+    n_cpu = os.cpu_count() or 1
+    if jobs < 0 and n_cpu + 1 + jobs < 1:
+        raise ConfigError(f"-j/--jobs: {jobs} leaves no core of {n_cpu} (-1 = all cores, -2 = all but one, ...)")
+    if jobs > n_cpu:
+        typer.echo(f"warning: -j {jobs} runs more workers than the {n_cpu} cores of this machine; they share them",
+                   err=True)
+    return jobs
+
+
 def parse_shard(text: str | None, env=None) -> tuple[int, int] | None:
     """``I/N`` (1-based), or ``auto`` / ``auto/N`` from the scheduler's array variables:
     Slurm's SLURM_ARRAY_TASK_ID, SLURM_ARRAY_TASK_MIN and SLURM_ARRAY_TASK_COUNT, or PBS's
@@ -239,16 +296,23 @@ def parse_shard(text: str | None, env=None) -> tuple[int, int] | None:
     t = text.strip()
     if t.startswith("auto"):
         count_text = t[5:] if t.startswith("auto/") else None
+        def integer(name: str, text: str | None) -> int:
+            try:
+                return int(str(text).strip())
+            except ValueError:
+                raise ConfigError(f"--shard {t}: {name} is {text!r}, not a whole number") from None
+
         if "SLURM_ARRAY_TASK_ID" in env:
-            task = int(env["SLURM_ARRAY_TASK_ID"])
-            first = int(env.get("SLURM_ARRAY_TASK_MIN", "0" if task == 0 else "1"))
-            count = int(count_text or env.get("SLURM_ARRAY_TASK_COUNT", 0))
+            task = integer("SLURM_ARRAY_TASK_ID", env["SLURM_ARRAY_TASK_ID"])
+            first = integer("SLURM_ARRAY_TASK_MIN", env.get("SLURM_ARRAY_TASK_MIN", "0" if task == 0 else "1"))
+            count = integer("the array size", count_text or env.get("SLURM_ARRAY_TASK_COUNT", 0))
             index = task - first + 1
         elif "PBS_ARRAY_INDEX" in env or "PBS_ARRAYID" in env:
-            task = int(env.get("PBS_ARRAY_INDEX", env.get("PBS_ARRAYID")))
+            name = "PBS_ARRAY_INDEX" if "PBS_ARRAY_INDEX" in env else "PBS_ARRAYID"
+            task = integer(name, env[name])
             if count_text is None:
                 raise ConfigError("--shard auto: PBS exports no array size; give it as --shard auto/N")
-            count = int(count_text)
+            count = integer("the array size", count_text)
             index = task  # a PBS array for cw runs 1..N (qsub -J 1-N)
         else:
             raise ConfigError("--shard auto: no SLURM_ARRAY_TASK_ID or PBS_ARRAY_INDEX in the environment")
@@ -270,7 +334,8 @@ def parse_shard(text: str | None, env=None) -> tuple[int, int] | None:
 def sweep(
     config: ConfigArg,
     output: Annotated[Path | None, typer.Option("-o", "--output", help="Results file; default results/<config name>.h5.")] = None,
-    jobs: Annotated[int, typer.Option("-j", "--jobs", help="Parallel workers; 0 = all cores.")] = 0,
+    jobs: Annotated[int, typer.Option("-j", "--jobs", help="Parallel workers: N, or 0 / -1 for all cores, -2 for all "
+                                      "but one (joblib's convention).")] = 0,
     set_: SetOption = None,
     progress: Annotated[bool, typer.Option("--progress/--no-progress", help="Progress bar on stderr.")] = True,
     backend: Annotated[str, typer.Option("--backend", help="joblib backend: threads (default), processes or dask.")] = "threads",
@@ -278,6 +343,8 @@ def sweep(
                                               "(Slurm or PBS array job; auto/N under PBS).")] = None,
     resume: Annotated[bool, typer.Option("--resume", help="Continue a killed sweep from its journal "
                                          "(OUTPUT.journal), computing only the missing points.")] = False,
+    fresh: Annotated[bool, typer.Option("--fresh", help="Discard the journal of an interrupted sweep to this output "
+                                        "and start again (without it, cw refuses to overwrite the journal).")] = False,
     scheduler: Annotated[str | None, typer.Option("--scheduler", help="dask.distributed scheduler address "
                                                   "(with --backend dask).")] = None,
     scheduler_file: Annotated[Path | None, typer.Option("--scheduler-file", help="dask scheduler file, as "
@@ -297,38 +364,55 @@ def sweep(
     if backend == "dask" and not (scheduler or scheduler_file):
         raise ConfigError("--backend dask needs --scheduler ADDRESS or --scheduler-file FILE")
     shard_ix = parse_shard(shard)
+    jobs = check_jobs(jobs)
     case, raw = _load(config, set_)
     if output is None:
         output = Path("results") / f"{config.stem}.h5"
-    _check_output(output)
+    _check_output(output, _config_inputs(config, raw))
+    if resume and fresh:
+        raise ConfigError("--resume and --fresh: give one of them")
     text = resolved_yaml(case)
     sha = config_sha256(text)
-    journal = Journal(output.with_name(output.name + ".journal"), sha, resume)
+    journal = Journal(output.with_name(output.name + ".journal"), sha, resume, fresh=fresh)
+    if fresh and (n_old := journal.start_fresh()):
+        typer.echo(f"--fresh: discarded the journal {journal.path} ({n_old} points)", err=True)
+    if resume:
+        from ..results.textfiles import stale_temporaries
+
+        if not journal.found:
+            typer.echo(f"--resume: no journal at {journal.path}; every point is computed", err=True)
+        for tmp in stale_temporaries(output):
+            tmp.unlink(missing_ok=True)
+            typer.echo(f"--resume: removed {tmp}, left by an interrupted write", err=True)
     bar = _Progress(progress and sys.stderr.isatty())
     client = None
-    # the journal stays when the sweep is interrupted (Ctrl-C; SIGTERM and SIGKILL never reach
-    # here) so that --resume continues; it goes with success and with errors
-    keep_journal = False
+    # the journal goes only once the output is safely in place: an interruption (Ctrl-C, kill),
+    # a failed point or a full disk keep it, so that --resume continues
+    written = False
     try:
         if backend == "dask":
             client = _dask_client(scheduler, scheduler_file)
         with _naming(config):
             outcome = run_sweep(case, raw, str(config), config.parent, jobs=jobs, progress=bar,
                                 on_total=bar.set_total, backend=backend, journal=journal, shard=shard_ix)
-        write_sweep(output, outcome, text, sha)
-    except KeyboardInterrupt:
-        keep_journal = True
-        raise
+        try:
+            write_sweep(output, outcome, text, sha)
+        except OutputError as exc:
+            raise OutputError(f"{exc}. The {journal.recorded} computed points are kept in {journal.path}: run the "
+                              "same command with --resume once the output can be written") from None
+        written = True
     finally:
         bar.close()
-        journal.close(remove=not keep_journal)
+        journal.close(remove=written)
         if client is not None:
             client.close()
-    if resume:
+    if resume and journal.found:
         typer.echo(f"resumed {journal.reused} points from {journal.path}")
     typer.echo(sweep_table(outcome))
     where = f" (shard {shard_ix[0]} of {shard_ix[1]})" if shard_ix else ""
-    typer.echo(f"wrote {output}{where} ({len(outcome.points)} points)")
+    n_all = len(outcome.points) + sum(len(c.points) for _, c in outcome.extra.get("comparisons", []))
+    total = f"; {n_all} in all with the comparisons" if n_all != len(outcome.points) else ""
+    typer.echo(f"wrote {output}{where} ({len(outcome.points)} points{total})")
 
 
 def _dask_client(address: str | None, scheduler_file: Path | None):
@@ -342,8 +426,14 @@ def _dask_client(address: str | None, scheduler_file: Path | None):
                 raise ConfigError(f"--scheduler-file: {scheduler_file}: file not found")
             return Client(scheduler_file=str(scheduler_file), timeout="20s")
         return Client(address, timeout="20s")
+    except ConfigError:
+        raise
     except (OSError, TimeoutError) as exc:
         raise ConfigError(f"--scheduler: cannot reach the dask scheduler: {exc}") from None
+    except Exception as exc:  # dask's own checks (e.g. a scheduler file without an address) raise bare errors
+        what = f"--scheduler-file {scheduler_file}" if scheduler_file is not None else f"--scheduler {address}"
+        detail = str(exc) or "no scheduler address"
+        raise ConfigError(f"{what}: not a usable dask scheduler ({type(exc).__name__}: {detail})") from None
 
 
 @app.command()
@@ -356,7 +446,7 @@ def merge(
     """Merge the shard files of one sweep into the file a single run would have written."""
     from ..results.merge import merge_shards
 
-    _check_output(output)
+    _check_output(output, parts)
     n_points = merge_shards(parts, output)
     typer.echo(f"wrote {output} ({len(parts)} shards, {n_points} points)")
 
@@ -373,10 +463,10 @@ def wind(
     from ..results.files import write_wind
     from ..vehicle.simulate import wind_field_for
 
-    case, _ = _load(config, set_)
+    case, raw = _load(config, set_)
     if case.wind.turbulence is None:
         raise ConfigError(f"{config}: wind.turbulence: null; this config has no turbulent wind to generate")
-    _check_output(output)
+    _check_output(output, _config_inputs(config, raw))
     with _naming(config):
         fld = wind_field_for(case, case.seed)
     text = resolved_yaml(case)
@@ -397,8 +487,8 @@ def road(
     from ..results.files import write_road
     from ..vehicle.simulate import road_for
 
-    case, _ = _load(config, set_)
-    _check_output(output)
+    case, raw = _load(config, set_)
+    _check_output(output, _config_inputs(config, raw))
     grid = road_for(case, case.seed)
     text = resolved_yaml(case)
     write_road(output, grid, text, config_sha256(text), case.seed)
@@ -447,12 +537,12 @@ def bridge_modes_cmd(
     from ..config.loading import config_sha256, resolved_yaml
     from ..results.files import write_modes
 
-    case, _ = _load(config, set_)
+    case, raw = _load(config, set_)
     if case.bridge is None:
         raise ConfigError(f"{config}: bridge: null; this config has no bridge")
     if count is not None and count < 1:
         raise ConfigError(f"--count: must be at least 1, got {count}")
-    _check_output(output)
+    _check_output(output, _config_inputs(config, raw))
     with _naming(config):
         modes = bridge_modes(case.bridge, count, base_dir=config.parent)
     text = resolved_yaml(case)
@@ -491,12 +581,12 @@ def bridge_export_cmd(
         raise ConfigError(f"--format: unknown format {format_!r}; known: opensees")
     if polar not in POLAR_MASS:
         raise ConfigError(f"--polar: must be one of {', '.join(POLAR_MASS)}, got {polar!r}")
-    case, _ = _load(config, set_)
+    case, raw = _load(config, set_)
     if case.bridge is None:
         raise ConfigError(f"{config}: bridge: null; this config has no bridge")
     if case.bridge.model.kind == "modes_file":
         raise ConfigError(f"{config}: bridge.model: a modes_file bridge has no FE model to export")
-    _check_output(output)
+    _check_output(output, _config_inputs(config, raw))
     with _naming(config):
         if case.bridge.model.kind == "fe_file":
             layout, _ = read_fe_file(case.bridge.model, config.parent)
@@ -518,7 +608,8 @@ def bridge_export_cmd(
 @user_errors
 def study_run(
     study: Annotated[Path, typer.Argument(help="A study file studies/NAME.yaml.", show_default=False)],
-    jobs: Annotated[int, typer.Option("-j", "--jobs", help="Parallel workers; 0 = all cores.")] = 0,
+    jobs: Annotated[int, typer.Option("-j", "--jobs", help="Parallel workers: N, or 0 / -1 for all cores, -2 for all "
+                                      "but one (joblib's convention).")] = 0,
 ) -> None:
     """Run a thesis reproduction study and write its results note studies/NAME.md."""
     from ..study.runner import run_study
@@ -531,7 +622,8 @@ def study_run(
 @user_errors
 def study_check(
     study: Annotated[Path, typer.Argument(help="A study file studies/NAME.yaml.", show_default=False)],
-    jobs: Annotated[int, typer.Option("-j", "--jobs", help="Parallel workers; 0 = all cores.")] = 0,
+    jobs: Annotated[int, typer.Option("-j", "--jobs", help="Parallel workers: N, or 0 / -1 for all cores, -2 for all "
+                                      "but one (joblib's convention).")] = 0,
 ) -> None:
     """Run a study and compare it with its committed reference summary; exit 1 on a regression."""
     from ..study.runner import check_study
@@ -575,7 +667,7 @@ def aero_fit(
         raise ConfigError(f"--model: must be cubic or gaussian, got {model!r}")
     if not table.is_file():
         raise ConfigError(f"{table}: file not found")
-    _check_output(output)
+    _check_output(output, [table])
     try:
         result = fit_cubic_table(table) if model == "cubic" else fit_gaussian_table(table, peaks, ratios)
         schema = CoefficientSet if model == "cubic" else ShieldingSet

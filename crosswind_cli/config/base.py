@@ -1,7 +1,7 @@
 """The one strict pydantic base every configuration model derives from.
 
-Unknown keys are errors (``extra="forbid"``), assignments are validated, and
-every field must carry a description stating its unit.
+Unknown keys are errors (``extra="forbid"``), assignments are validated, NaN and infinite
+numbers are refused, and every field must carry a description stating its unit.
 """
 
 from __future__ import annotations
@@ -20,6 +20,7 @@ class StrictModel(BaseModel):
         validate_assignment=True,
         validate_default=True,
         populate_by_name=True,
+        allow_inf_nan=False,  # .nan and .inf are never a physical value of a config
     )
 
 

@@ -23,6 +23,12 @@ class ConfigError(Exception):
     """Bad user input (config file, override, sweep key). The CLI exits with code 2."""
 
 
+class OutputError(Exception):
+    """An output that could not be written (disk full, read-only file system, no permission).
+    The CLI exits with code 4; nothing partial is left at the output path, and a sweep keeps
+    its journal so that ``--resume`` completes it."""
+
+
 class SimulationError(RuntimeError):
     """A valid run that could not be completed (e.g. the vehicle-bridge iteration did not
     converge). The CLI exits with code 3 and writes no output."""
@@ -35,7 +41,8 @@ def _format_loc(loc: Sequence[Any]) -> str:
             parts.append(f"[{item}]")
         else:
             # pydantic puts the tag of a tagged union in the location; drop it
-            if item in {"smooth", "line", "plane", "grid", "critical", "function-after", "tuple[float, float]"}:
+            if item in {"smooth", "line", "plane", "grid", "critical", "function-after", "tuple[float, float]", "float",
+                        "str", "int", "bool"}:
                 continue
             if isinstance(item, str) and item.startswith(("function-", "literal[")):
                 continue
@@ -54,15 +61,41 @@ def format_validation_error(exc: ValidationError, where: str) -> str:
             msg = msg[len("Value error, ") :]
         if err.get("type") == "extra_forbidden":
             msg = "unknown key (not a config field)"
+        if loc == "(top level)" and ": " in msg and msg.split(": ", 1)[0].replace(".", "").replace("_", "").replace(
+                ", ", "").isalnum():
+            loc, msg = msg.split(": ", 1)  # a whole-config check names its keys itself
         line = f"{where}: {loc}: {msg}"
         if "input" in err and err.get("type") not in ("extra_forbidden", "missing") and not isinstance(
             err["input"], dict | list
         ):
             line += f" (got {err['input']!r})"
-        if line not in seen:
+        if line not in seen and (where, loc) not in seen:  # one line per key: a union's branches repeat it
             seen.add(line)
+            seen.add((where, loc))
             lines.append(line)
     return "\n".join(lines)
+
+
+class DuplicateKeyError(yaml.YAMLError):
+    """A mapping that gives the same key twice (YAML takes the last silently)."""
+
+
+class _UniqueKeyLoader(yaml.SafeLoader):
+    """PyYAML's safe loader that refuses a key given twice in one mapping."""
+
+    def construct_mapping(self, node, deep=False):
+        seen: dict[Any, int] = {}
+        for key_node, _ in node.value:
+            key = self.construct_object(key_node, deep=deep)
+            line = key_node.start_mark.line + 1
+            try:
+                if key in seen:
+                    raise DuplicateKeyError(f"line {line}: key '{key}' is given twice in one mapping (first at line "
+                                            f"{seen[key]}); YAML would silently keep the last")
+            except TypeError:
+                continue  # an unhashable key: the constructor reports it
+            seen[key] = line
+        return super().construct_mapping(node, deep=deep)
 
 
 def read_yaml_mapping(path: Path | str) -> dict[str, Any]:
@@ -76,8 +109,13 @@ def read_yaml_mapping(path: Path | str) -> dict[str, Any]:
         text = path.read_text(encoding="utf-8")
     except (OSError, UnicodeDecodeError) as exc:
         raise ConfigError(f"{path}: cannot read: {exc}") from None
+    if not text.strip() or all(not ln.strip() or ln.lstrip().startswith("#") for ln in text.splitlines()):
+        raise ConfigError(f"{path}: the file is empty (no keys); a config needs at least one section "
+                          "(see configs/ for examples)")
     try:
-        data = yaml.safe_load(text)
+        data = yaml.load(text, Loader=_UniqueKeyLoader)  # noqa: S506 (a SafeLoader)
+    except DuplicateKeyError as exc:
+        raise ConfigError(f"{path}: {exc}") from None
     except yaml.YAMLError as exc:
         mark = getattr(exc, "problem_mark", None)
         problem = getattr(exc, "problem", None) or "malformed YAML"
@@ -170,6 +208,16 @@ def load_case(path: Path | str, overrides: Iterable[str] = ()) -> tuple[CaseConf
             check_key_path(key)
         except ConfigError as exc:
             raise ConfigError(f"{path}: --set {text}: {exc}") from None
+        if key.endswith(".kind") and "." in key:
+            # switching a tagged union's kind (road.kind=smooth): the other kind's keys go with it
+            parent_path = key.rsplit(".", 1)[0]
+            try:
+                parent = get_dotted(raw, parent_path)
+            except (KeyError, TypeError):
+                parent = None
+            if isinstance(parent, dict) and parent.get("kind") != value:
+                set_dotted(raw, parent_path, {"kind": value})
+                continue
         set_dotted(raw, key, value)
     where = str(path) + (" (with --set)" if overrides else "")
     case = validate_case(raw, where, path.parent)

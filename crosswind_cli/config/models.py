@@ -563,6 +563,10 @@ class GridSweep(StrictModel):
     kind: Literal["grid"] = Field("grid", description="Sweep kind tag [-].")
     parameters: list[SweepParameter] = Field(..., min_length=1, description="Swept keys and their values.")
     combine: Literal["product", "zip"] = Field("product", description="Cartesian product or element-wise zip [-].")
+    max_points: int = Field(
+        20_000, ge=1, le=100_000_000,
+        description="Most points the sweep may plan (refused beyond, with the count); raise it for a larger study [-].",
+    )
 
 
 Criterion = Literal["overturning", "axle_overturning", "wheel_unloading", "course_deviation", "rotation"]
@@ -605,6 +609,10 @@ class CriticalSweep(StrictModel):
         default_factory=lambda: list(ALL_CRITERIA), min_length=1, description="Criteria searched [-]."
     )
     label: str = Field("", description="What the main sweep is, for tables and plots (e.g. 'passing the tower') [-].")
+    max_points: int = Field(
+        20_000, ge=1, le=100_000_000,
+        description="Most points the sweep may plan (refused beyond, with the count); raise it for a larger study [-].",
+    )
     comparisons: list[CriticalComparison] = Field(
         default_factory=list,
         max_length=8,
@@ -662,6 +670,10 @@ class FragilitySweep(StrictModel):
         description="Vehicle speeds, one family of curves each [m/s; accepts '80 km/h'].",
     )
     realisations: int = Field(100, ge=2, le=100000, description="Turbulent realisations per wind and vehicle speed [-].")
+    max_points: int = Field(
+        20_000, ge=1, le=100_000_000,
+        description="Most points the sweep may plan (refused beyond, with the count); raise it for a larger study [-].",
+    )
     vary_road: bool = Field(
         False, description="Draw a new road roughness for every realisation too; false keeps the case's road "
         "(common) and varies the wind only [-]."
@@ -712,6 +724,9 @@ class CaseConfig(StrictModel):
     @model_validator(mode="after")
     def _consistency(self):
         dt = self.simulation.time_step
+        if dt >= self.run_duration():
+            raise ValueError(f"simulation.time_step: {dt:g} s is not shorter than the run "
+                             f"({self.run_duration():g} s, simulation.duration or distance / vehicle.speed)")
         if self.driver.enabled:
             steps = self.driver.reaction_time / dt
             if abs(steps - round(steps)) > 1e-6:

@@ -32,6 +32,10 @@ def parse_speed(value: Any) -> Any:
         The speed in m/s (numbers are returned as given, for pydantic to check).
     """
     if isinstance(value, str):
+        try:
+            return float(value)  # a bare number YAML read as text (e.g. 1e-9, which YAML 1.1 does not take as a float)
+        except ValueError:
+            pass
         match = _SPEED_RE.match(value)
         if not match:
             raise ValueError(

@@ -88,7 +88,13 @@ def plot_file(path: Path | str, out_dir: Path | str) -> list[Path]:
     path = Path(path)
     data = _read(path)
     out = Path(out_dir)
-    out.mkdir(parents=True, exist_ok=True)
+    created = not out.exists()
+    try:
+        out.mkdir(parents=True, exist_ok=True)
+    except OSError as exc:
+        from ..results.textfiles import output_error
+
+        raise output_error(out, exc) from None
     ctx = _Context(plt=plt, out_dir=out, source=path, data=data)
     drawers = {
         "run": _draw_run,
@@ -105,6 +111,10 @@ def plot_file(path: Path | str, out_dir: Path | str) -> list[Path]:
             drawers[data.kind](ctx)
         except KeyError as exc:  # a dataset the layout promises is missing
             raise ConfigError(f"{path}: a '{data.kind}' file without the dataset {exc}") from None
+        except BaseException:
+            if created and not any(out.iterdir()):
+                out.rmdir()  # leave no empty folder behind
+            raise
     return ctx.written
 
 

@@ -11,6 +11,7 @@ from __future__ import annotations
 
 import contextlib
 import datetime as _dt
+import io
 from collections.abc import Iterator, Mapping
 from pathlib import Path
 from typing import Any
@@ -19,15 +20,22 @@ import h5py
 import numpy as np
 
 from .. import __version__
-from .textfiles import atomic_target
+from .textfiles import write_bytes_atomic
 
 
 @contextlib.contextmanager
 def atomic_h5(path: Path | str) -> Iterator[h5py.File]:
-    """Open a new HDF5 file that appears at ``path`` only when the block completes."""
-    with atomic_target(path) as tmp, h5py.File(tmp, "w") as f:
+    """Open a new HDF5 file that appears at ``path`` only when the block completes.
+
+    The file is built in memory and its bytes are then written by plain Python I/O to a
+    temporary file renamed into place: the HDF5 library never writes to the disk itself, so
+    a full disk or a read-only folder is a clean :class:`OutputError` (the library's own
+    failure there crashed the process)."""
+    buf = io.BytesIO()
+    with h5py.File(buf, "w") as f:
         yield f
         f.flush()
+    write_bytes_atomic(path, buf.getvalue())
 
 
 def utc_now() -> str:

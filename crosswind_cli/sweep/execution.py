@@ -36,6 +36,25 @@ def evaluate_point(point: Point) -> dict[str, Any]:
     return result.point_metrics()
 
 
+def die_with_parent() -> None:
+    """In a worker process: ask Linux to kill it when its parent dies (``PR_SET_PDEATHSIG``),
+    so that a sweep killed with SIGKILL leaves no worker running; elsewhere a no-op (the
+    workers then end when they find their parent gone)."""
+    import ctypes
+    import signal
+    import sys
+
+    if not sys.platform.startswith("linux"):
+        return
+    try:
+        libc = ctypes.CDLL("libc.so.6", use_errno=True)
+        libc.prctl(1, int(signal.SIGKILL), 0, 0, 0)  # PR_SET_PDEATHSIG
+    except (OSError, AttributeError):
+        pass
+    if os.getppid() == 1:  # the parent died before the request took effect
+        os._exit(1)
+
+
 def resolve_jobs(jobs: int | None) -> int:
     """Workers to use: ``None`` or 0 means all cores; negative counts back from all cores."""
     n_cpu = os.cpu_count() or 1
@@ -74,27 +93,62 @@ class Journal:
 
     VERSION = 1
 
-    def __init__(self, path: Path | str, sha: str, resume: bool):
+    def __init__(self, path: Path | str, sha: str, resume: bool, fresh: bool = False):
         self.path = Path(path)
         self.sha = sha
         self.done: dict[str, tuple[int, dict[str, Any]]] = {}
         self.reused = 0
+        self.found = False  # a journal was there to resume
+        if self.path.is_dir():
+            raise ConfigError(f"{self.path}: the sweep's journal path is a folder; remove it or choose another output")
+        if self.path.exists() and not resume and not fresh:
+            n = self._count_records()
+            raise ConfigError(
+                f"{self.path}: the journal of an interrupted sweep to this output is there ({n} finished points); "
+                "run with --resume to continue it, or with --fresh to discard it and start again")
         if resume and self.path.exists():
-            lines = self.path.read_text(encoding="utf-8").splitlines()
-            header = json.loads(lines[0]) if lines else {}
-            if header.get("config_sha256") != sha:
-                raise ConfigError(f"{self.path}: the journal belongs to another config (config_sha256 "
-                                  f"{header.get('config_sha256')}, this one {sha}); remove it or run without --resume")
-            for line in lines[1:]:
-                try:
-                    rec = json.loads(line)
-                except json.JSONDecodeError:
-                    continue  # the line the kill cut short
-                self.done[rec["id"]] = (int(rec["seed"]), rec["metrics"])
+            self.found = True
+            self._read()
             self._fh = self.path.open("a", encoding="utf-8")
         else:
             self._fh = None  # opened with the first finished point: bad input leaves nothing
         self._last_sync = time.monotonic()
+
+    def _count_records(self) -> int:
+        try:
+            with self.path.open("r", encoding="utf-8", errors="replace") as fh:
+                return max(0, sum(1 for _ in fh) - 1)
+        except OSError:
+            return 0
+
+    def _read(self) -> None:
+        try:
+            lines = self.path.read_text(encoding="utf-8").splitlines()
+        except (OSError, UnicodeDecodeError) as exc:
+            raise ConfigError(f"{self.path}: cannot read the journal ({exc}); remove it or run with --fresh") from None
+        try:
+            header = json.loads(lines[0]) if lines else None
+        except json.JSONDecodeError:
+            header = None
+        if not isinstance(header, dict) or "cw_journal" not in header:
+            what = "is empty" if not lines else "is not a cw journal (its first line is no journal header)"
+            raise ConfigError(f"{self.path}: the journal {what}; remove it or run with --fresh")
+        if header.get("config_sha256") != self.sha:
+            raise ConfigError(f"{self.path}: the journal belongs to another config (config_sha256 "
+                              f"{header.get('config_sha256')}, this one {self.sha}); remove it or run with --fresh")
+        for k, line in enumerate(lines[1:], start=2):
+            try:
+                rec = json.loads(line)
+            except json.JSONDecodeError:
+                if k == len(lines):
+                    continue  # the last line, cut short by the kill
+                raise ConfigError(f"{self.path}: line {k} of the journal is not a JSON record; the file is "
+                                  "damaged: remove it or run with --fresh") from None
+            if not (isinstance(rec, dict) and isinstance(rec.get("id"), str) and isinstance(rec.get("metrics"), dict)
+                    and isinstance(rec.get("seed"), int)):
+                raise ConfigError(f"{self.path}: line {k} of the journal lacks its point id, seed or metrics; the "
+                                  "file is damaged: remove it or run with --fresh")
+            self.done[rec["id"]] = (int(rec["seed"]), rec["metrics"])
 
     def _open(self) -> None:
         self.path.parent.mkdir(parents=True, exist_ok=True)
@@ -109,10 +163,16 @@ class Journal:
         self.reused += 1
         return hit[1]
 
+    @property
+    def recorded(self) -> int:
+        """Points the journal holds: resumed plus newly recorded."""
+        return len(self.done) + getattr(self, "_new", 0)
+
     def record(self, point: Point, metrics: dict[str, Any]) -> None:
         if self._fh is None:
             self._open()
         self._fh.write(json.dumps({"id": point.id, "seed": point.seed, "metrics": _jsonable(metrics)}) + "\n")
+        self._new = getattr(self, "_new", 0) + 1
         self._sync()
 
     def _sync(self, force: bool = False) -> None:
@@ -123,11 +183,21 @@ class Journal:
             self._last_sync = now
 
     def close(self, remove: bool = False) -> None:
+        """Close the journal; ``remove`` it only once the output is safely in place."""
         if self._fh is not None and not self._fh.closed:
-            self._sync(force=True)
+            with contextlib.suppress(OSError):
+                self._sync(force=True)
             self._fh.close()
         if remove:
             self.path.unlink(missing_ok=True)
+
+    def start_fresh(self) -> int:
+        """Discard an existing journal (``--fresh``); returns the points it held."""
+        if not self.path.exists():
+            return 0
+        n = self._count_records()
+        self.path.unlink()
+        return n
 
 
 def run_points(
@@ -181,10 +251,15 @@ def run_points(
 
         context = parallel_backend("dask")
         parallel = Parallel(n_jobs=-1, return_as="generator", batch_size="auto")
+    elif backend == "processes":
+        from joblib import parallel_config
+
+        # workers die with the sweep (a killed sweep leaves no orphans) and do not idle for long
+        context = parallel_config(backend="loky", initializer=die_with_parent, idle_worker_timeout=10)
+        parallel = Parallel(n_jobs=n_jobs, return_as="generator", batch_size=1)
     else:
         context = contextlib.nullcontext()
-        parallel = Parallel(n_jobs=n_jobs, return_as="generator", batch_size=1,
-                            prefer="threads" if backend == "threads" else "processes")
+        parallel = Parallel(n_jobs=n_jobs, return_as="generator", batch_size=1, prefer="threads")
     with context:
         for k, res in zip(todo, parallel(delayed(evaluate_point)(points[k]) for k in todo), strict=True):
             done(k, res)

@@ -26,7 +26,7 @@ import numpy as np
 from ..assessment.safety import ASSESSED_STATUSES
 from ..config.loading import ConfigError
 from ..config.models import CaseConfig, FragilitySweep
-from .points import Point, make_point, parameter_values
+from .points import Point, check_sweep_size, make_point, parameter_count, parameter_values
 from .seeds import point_seed
 
 
@@ -36,6 +36,10 @@ def plan_fragility(case: CaseConfig, raw: dict[str, Any], where: str, base_dir) 
     assert isinstance(sweep, FragilitySweep)
     if sweep.wind.path == "vehicle.speed":
         raise ConfigError(f"{where}: sweep.wind.path: the wind parameter cannot be vehicle.speed")
+    n_winds = parameter_count(sweep.wind, f"{where}: sweep.wind")
+    check_sweep_size(len(sweep.vehicle_speeds) * n_winds * sweep.realisations, sweep.max_points,
+                     f"{len(sweep.vehicle_speeds)} vehicle speeds x {n_winds} winds x {sweep.realisations} realisations",
+                     where)
     winds = parameter_values(sweep.wind, f"{where}: sweep.wind")
     points = []
     for v in sweep.vehicle_speeds:

@@ -31,7 +31,11 @@ def _to_number(value: Any, path: str, where: str) -> Any:
     return value
 
 
-def range_values(rng: ValueRange, path: str, where: str) -> list[float]:
+MAX_RANGE_VALUES = 100_000
+"""Values one range may hold (a sweep's total is bounded by its ``max_points``)."""
+
+
+def range_values(rng: ValueRange, path: str, where: str, max_values: int = MAX_RANGE_VALUES) -> list[float]:
     """Inclusive arithmetic range, in SI (km/h strings converted to m/s).
 
     ``where`` is the key path of the range itself, prefixed by the file, e.g.
@@ -40,15 +44,32 @@ def range_values(rng: ValueRange, path: str, where: str) -> list[float]:
     start = _to_number(rng.start, path, f"{where}.start")
     stop = _to_number(rng.stop, path, f"{where}.stop")
     step = _to_number(rng.step, path, f"{where}.step")
+    n = range_count(rng, path, where, (start, stop, step))
+    if n > max_values:
+        raise ConfigError(f"{where}: {n} values from {start:g} to {stop:g} by {step:g} exceed the limit of "
+                          f"{max_values} values of one range; use a coarser step (or raise sweep.max_points)")
+    return [float(start + i * step) for i in range(n)]
+
+
+def range_count(rng: ValueRange, path: str, where: str, numbers=None) -> int:
+    """How many values an inclusive range holds, counted without building them (so that a
+    step of 1e-9 is refused at once, not after filling the memory)."""
+    if numbers is None:
+        numbers = tuple(_to_number(getattr(rng, k), path, f"{where}.{k}") for k in ("start", "stop", "step"))
+    start, stop, step = numbers
     for name, v in (("start", start), ("stop", stop), ("step", step)):
         if not isinstance(v, int | float) or isinstance(v, bool):
             raise ConfigError(f"{where}.{name}: expected a number, got {v!r}")
+        if not math.isfinite(v):
+            raise ConfigError(f"{where}.{name}: must be a finite number, got {v!r}")
     if step <= 0:
         raise ConfigError(f"{where}.step: must be positive, got {step!r}")
     if stop < start:
         raise ConfigError(f"{where}: stop {stop!r} is below start {start!r}")
-    n = int(math.floor((stop - start) / step + 1e-9)) + 1
-    return [float(start + i * step) for i in range(n)]
+    ratio = (stop - start) / step
+    if not math.isfinite(ratio) or ratio > 1e12:
+        raise ConfigError(f"{where}: from {start:g} to {stop:g} by {step:g} is more than 10^12 values")
+    return int(math.floor(ratio + 1e-9)) + 1
 
 
 def parameter_values(param: SweepParameter, where: str) -> list[Any]:
@@ -58,7 +79,11 @@ def parameter_values(param: SweepParameter, where: str) -> list[Any]:
     except ConfigError as exc:
         raise ConfigError(f"{where}.path: {exc}") from None
     if param.values is not None:
-        return [_to_number(v, param.path, f"{where}.values[{i}]") for i, v in enumerate(param.values)]
+        values = [_to_number(v, param.path, f"{where}.values[{i}]") for i, v in enumerate(param.values)]
+        for i, v in enumerate(values):
+            if isinstance(v, float) and not math.isfinite(v):
+                raise ConfigError(f"{where}.values[{i}]: must be a finite number, got {v!r}")
+        return values
     assert param.range is not None
     return range_values(param.range, param.path, f"{where}.range")
 
@@ -103,3 +128,18 @@ def make_point(
     case = validate_case(data, f"{where} (sweep point {pid})", base_dir)
     seed = root_seed if seed_mode == "common" else point_seed(root_seed, pid)
     return Point(values=values, case=case, seed=seed, base_dir=base_dir)
+
+
+def parameter_count(param: SweepParameter, where: str) -> int:
+    """How many values a swept parameter has, without building a range."""
+    if param.values is not None:
+        return len(param.values)
+    assert param.range is not None
+    return range_count(param.range, param.path, f"{where}.range")
+
+
+def check_sweep_size(count: int, limit: int, what: str, where: str) -> None:
+    """Refuse a sweep of more than ``limit`` points, naming both (sweep.max_points raises it)."""
+    if count > limit:
+        raise ConfigError(f"{where}: sweep: {what} make {count} points, more than sweep.max_points = {limit}; "
+                          "raise sweep.max_points to run it (at a few hundredths of a second per point and core)")

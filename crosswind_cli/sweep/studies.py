@@ -26,7 +26,15 @@ from ..assessment.safety import ASSESSED_STATUSES
 from ..config.loading import ConfigError
 from ..config.models import CaseConfig, CriticalSweep, GridSweep
 from .execution import run_points
-from .points import Point, make_point, parameter_values, range_values
+from .points import (
+    Point,
+    check_sweep_size,
+    make_point,
+    parameter_count,
+    parameter_values,
+    range_count,
+    range_values,
+)
 from .seeds import point_seed
 
 
@@ -47,18 +55,26 @@ class SweepOutcome:
     fragility: dict[str, Any] | None = None
 
 
-def shard_select(n: int, shard: tuple[int, int] | None) -> list[int]:
-    """Indices 0..n-1 of the I-th of N disjoint, strided slices (all without a shard)."""
+def shard_select(n: int, shard: tuple[int, int] | None, what: str = "", strict: bool = False) -> list[int]:
+    """Indices 0..n-1 of the I-th of N disjoint, strided slices (all without a shard); with
+    ``strict`` an empty slice is refused (more shards than ``what`` to share)."""
     if shard is None:
         return list(range(n))
     i, count = shard
-    return [k for k in range(n) if k % count == i - 1]
+    sel = [k for k in range(n) if k % count == i - 1]
+    if strict and not sel:
+        raise ConfigError(f"--shard {i}/{count}: this shard would hold nothing: the sweep has only {n} {what} to "
+                          f"share among the shards; use at most {n} shards")
+    return sel
 
 
 def plan_grid(case: CaseConfig, raw: dict[str, Any], where: str, base_dir: Path | None) -> list[Point]:
     """All points of a grid sweep, validated (nothing runs before every point is valid)."""
     sweep = case.sweep
     assert isinstance(sweep, GridSweep)
+    counts = [parameter_count(p, f"{where}: sweep.parameters[{i}]") for i, p in enumerate(sweep.parameters)]
+    total = max(counts) if sweep.combine == "zip" else math.prod(counts)
+    check_sweep_size(total, sweep.max_points, " x ".join(map(str, counts)) + " values", where)
     axes = []
     for i, param in enumerate(sweep.parameters):
         axes.append([(param.path, v) for v in parameter_values(param, f"{where}: sweep.parameters[{i}]")])
@@ -79,7 +95,7 @@ def plan_grid(case: CaseConfig, raw: dict[str, Any], where: str, base_dir: Path 
 
 def _run_plan(plan, jobs, progress, on_total, backend, journal, shard):
     """Run the shard's slice of a plan; returns the kept indices, points and metrics."""
-    keep = shard_select(len(plan), shard)
+    keep = shard_select(len(plan), shard, "points", strict=True)
     points = [plan[k] for k in keep]
     if on_total:
         on_total(len(points))
@@ -115,6 +131,12 @@ def critical_axes(case: CaseConfig, where: str) -> tuple[list[Any], list[float]]
     assert isinstance(sweep, CriticalSweep)
     if sweep.outer.path == "vehicle.speed":
         raise ConfigError(f"{where}: sweep.outer.path: the outer parameter cannot be vehicle.speed itself")
+    n_outer = parameter_count(sweep.outer, f"{where}: sweep.outer")
+    n_speeds = range_count(sweep.vehicle_speed, "vehicle.speed", f"{where}: sweep.vehicle_speed")
+    groups = 1 + len(sweep.comparisons)
+    check_sweep_size(n_outer * n_speeds * sweep.realisations * groups, sweep.max_points,
+                     f"{n_outer} outer values x {n_speeds} vehicle speeds x {sweep.realisations} realisations"
+                     + (f" x {groups} tables" if groups > 1 else "") + " (before the bisection)", where)
     outer_values = parameter_values(sweep.outer, f"{where}: sweep.outer")
     speeds = range_values(sweep.vehicle_speed, "vehicle.speed", f"{where}: sweep.vehicle_speed")
     return outer_values, speeds
@@ -250,7 +272,7 @@ def run_critical(
     criteria = list(sweep.criteria)
     searched = criteria + [LOST]
     n_real = sweep.realisations
-    sel = shard_select(len(outer_values), shard)
+    sel = shard_select(len(outer_values), shard, "outer values (a critical sweep's shards split them)", strict=True)
     cache: dict = {}
 
     def point(oi: int, v: float, r: int) -> Point:

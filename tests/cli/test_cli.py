@@ -737,10 +737,12 @@ def test_atomic_write(cmd, existing, tmp_path, monkeypatch):
     assert calls["n"] > 3, "the write path was not exercised"
     assert res.exit_code != 0
     assert isinstance(res.exception, RuntimeError)
+    # a sweep keeps its journal (every computed point) until the output is in place
+    journal = ["atomic.h5.journal"] if cmd == "sweep" else []
     if existing:
         assert out.read_bytes() == b"old contents"
         assert out.stat().st_mtime_ns == mtime
-        assert [p.name for p in out_dir.iterdir()] == ["atomic.h5"]
+        assert sorted(p.name for p in out_dir.iterdir()) == sorted(["atomic.h5", *journal])
     else:
         assert not out.exists()
-        assert list(out_dir.iterdir()) == [], f"left behind: {list(out_dir.iterdir())}"
+        assert [p.name for p in out_dir.iterdir()] == journal, f"left behind: {list(out_dir.iterdir())}"

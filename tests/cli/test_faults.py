@@ -1,0 +1,210 @@
+"""No lost work (part 8), on real processes: a full disk at the final write, a kill -9 during
+the final write, a kill -9 of a sweep on the processes backend. Each ends with no lost point,
+no orphan process, nothing partial at the output path, and a ``--resume`` whose file equals
+the uninterrupted run's."""
+
+from __future__ import annotations
+
+import contextlib
+import os
+import signal
+import subprocess
+import sys
+import time
+from pathlib import Path
+
+import pytest
+
+from tests.cli.test_hpc import same_data
+from tests.conftest import CONFIGS
+
+CW = [sys.executable, "-m", "crosswind_cli.cli"]
+SMALL = ["--set", "sweep.outer.values=[25, 30]", "--set", "sweep.realisations=2", "--set",
+         "sweep.vehicle_speed={start: 40 km/h, stop: 100 km/h, step: 20 km/h}", "--no-progress", "-j", "1"]
+GROUND = str(CONFIGS / "ground.yaml")
+
+
+def cw(*args, check=True, timeout=600, env=None):
+    proc = subprocess.run([*CW, *map(str, args)], capture_output=True, text=True, timeout=timeout,
+                          env=dict(os.environ, **(env or {})))
+    if check:
+        assert proc.returncode == 0, proc.stdout + proc.stderr
+    return proc
+
+
+@pytest.fixture(scope="module")
+def reference(tmp_path_factory):
+    """The uninterrupted run of the small sweep."""
+    folder = tmp_path_factory.mktemp("ref")
+    ref = folder / "ref.h5"
+    cw("sweep", GROUND, "-o", ref, *SMALL)
+    return ref
+
+
+def _patched(code: str, argv: list[str]) -> list[str]:
+    """A cw process whose final write is replaced by ``code`` (which defines ``write``)."""
+    script = (
+        "import sys, errno, os, time\n"
+        "import crosswind_cli.results.hdf5 as h5\n"
+        "from crosswind_cli.results import textfiles as tf\n"
+        f"{code}\n"
+        "h5.write_bytes_atomic = write\n"
+        "from crosswind_cli.cli.app import main\n"
+        f"sys.argv = ['cw'] + {list(map(str, argv))!r}\n"
+        "main()\n"
+    )
+    return [sys.executable, "-c", script]
+
+
+@contextlib.contextmanager
+def small_disk(folder: Path, size: str = "1m"):
+    """A tmpfs of ``size`` at ``folder`` (root only); None where it cannot be mounted."""
+    folder.mkdir(parents=True, exist_ok=True)
+    ok = os.geteuid() == 0 and subprocess.run(["mount", "-t", "tmpfs", "-o", f"size={size}", "tmpfs", str(folder)],
+                                              capture_output=True).returncode == 0
+    try:
+        yield folder if ok else None
+    finally:
+        if ok:
+            subprocess.run(["umount", "-l", str(folder)], capture_output=True)
+
+
+def _journal_bytes(tmp: Path) -> int:
+    """Size of the small sweep's complete journal: a run whose final write never returns."""
+    out = tmp / "measure" / "g.h5"
+    out.parent.mkdir()
+    marker = tmp / "measure" / "ready"
+    code = f"def write(path, data):\n    open({str(marker)!r}, 'w').close()\n    time.sleep(600)\n"
+    proc = subprocess.Popen(_patched(code, ["sweep", GROUND, "-o", out, *SMALL]))
+    try:
+        _wait_for(lambda: marker.exists(), 300)
+        return (out.parent / "g.h5.journal").stat().st_size
+    finally:
+        proc.kill()
+        proc.wait()
+
+
+def _wait_for(cond, timeout: float) -> None:
+    t0 = time.monotonic()
+    while not cond():
+        if time.monotonic() - t0 > timeout:
+            raise TimeoutError("the condition did not come true in time")
+        time.sleep(0.05)
+
+
+def _resume_equals(out: Path, reference: Path) -> None:
+    res = cw("sweep", GROUND, "-o", out, "--resume", *SMALL)
+    assert "resumed" in res.stdout
+    assert same_data(reference, out) == []
+    assert not out.with_name(out.name + ".journal").exists()
+    assert not list(out.parent.glob(f".{out.name}.*.tmp"))
+
+
+def test_disk_full_at_the_final_write_keeps_the_journal(tmp_path, reference):
+    journal_size = _journal_bytes(tmp_path)
+    output_size = reference.stat().st_size
+    with small_disk(tmp_path / "disk") as disk:
+        out = (disk or tmp_path / "disk") / "g.h5"
+        if disk is not None:
+            # leave room for the journal, not for the results file too
+            stat = os.statvfs(disk)
+            free = stat.f_bavail * stat.f_frsize
+            room = journal_size + output_size // 2
+            assert free > room, "the small disk is too small for this test"
+            (disk / "filler").write_bytes(b"\0" * (free - room))
+            res = cw("sweep", GROUND, "-o", out, *SMALL, check=False)
+        else:  # no tmpfs here: the same failure injected at the write
+            code = ("def write(path, data):\n"
+                    "    with tf.atomic_target(path) as tmp:\n"
+                    "        open(tmp, 'wb').write(data[: len(data) // 2])\n"
+                    "        raise OSError(errno.ENOSPC, 'No space left on device')\n")
+            res = subprocess.run(_patched(code, ["sweep", GROUND, "-o", out, *SMALL]), capture_output=True,
+                                 text=True, timeout=600)
+        text = res.stdout + res.stderr
+        assert res.returncode == 4, text
+        assert "disk is full" in text and "--resume" in text and "Traceback" not in text
+        assert not out.exists() and not list(out.parent.glob(".g.h5.*.tmp"))
+        journal = out.with_name("g.h5.journal")
+        assert journal.exists() and journal.stat().st_size == journal_size  # every point kept
+        if disk is not None:
+            (disk / "filler").unlink()  # room again: the resumed sweep completes
+        _resume_equals(out, reference)
+
+
+def test_merge_and_plot_on_a_full_disk(tmp_path, reference):
+    parts = [tmp_path / f"p{i}.h5" for i in (1, 2)]
+    for i, part in enumerate(parts, start=1):
+        cw("sweep", GROUND, "-o", part, "--shard", f"{i}/2", *SMALL)
+    with small_disk(tmp_path / "disk", size="64k") as disk:
+        if disk is None:
+            pytest.skip("no tmpfs can be mounted here (not root): the injected-ENOSPC test covers the write")
+        stat = os.statvfs(disk)
+        (disk / "filler").write_bytes(b"\0" * (stat.f_bavail * stat.f_frsize - 8192))
+        res = cw("merge", *parts, "-o", disk / "m.h5", check=False)
+        assert res.returncode == 4 and "disk is full" in res.stderr and "Traceback" not in res.stderr + res.stdout
+        assert not (disk / "m.h5").exists() and not list(disk.glob(".m.h5.*.tmp"))
+        res = cw("plot", reference, "-o", disk / "figs", check=False)
+        assert res.returncode == 4 and "disk is full" in res.stderr and "Traceback" not in res.stderr + res.stdout
+        assert not (disk / "figs").exists()  # no empty folder left
+
+
+def test_read_only_output_folder(tmp_path):
+    with small_disk(tmp_path / "ro", size="64k") as disk:
+        if disk is None:
+            pytest.skip("no tmpfs can be mounted here (not root)")
+        subprocess.run(["mount", "-o", "remount,ro", str(disk)], check=True)
+        for args in (["run", GROUND, "-o", disk / "r.h5"], ["schema", "-o", disk / "s.json"],
+                     ["road", GROUND, "-o", disk / "road.h5"]):
+            res = cw(*args, check=False)
+            assert res.returncode == 4, res.stdout + res.stderr
+            assert "read-only" in res.stderr and "Traceback" not in res.stdout + res.stderr
+
+
+def test_kill_during_the_final_write_then_resume(tmp_path, reference):
+    out = tmp_path / "g.h5"
+    marker = tmp_path / "half-written"
+    code = ("def write(path, data):\n"
+            "    with tf.atomic_target(path) as tmp:\n"
+            "        fh = open(tmp, 'wb'); fh.write(data[: len(data) // 2]); fh.flush()\n"
+            f"        open({str(marker)!r}, 'w').close()\n"
+            "        time.sleep(600)\n")
+    proc = subprocess.Popen(_patched(code, ["sweep", GROUND, "-o", out, *SMALL]))
+    try:
+        _wait_for(marker.exists, 300)
+    finally:
+        proc.send_signal(signal.SIGKILL)
+        proc.wait()
+    assert not out.exists()
+    assert list(tmp_path.glob(".g.h5.*.tmp")), "the kill should leave the writer's temporary file"
+    _resume_equals(out, reference)
+
+
+def test_kill_of_the_processes_backend_leaves_no_worker(tmp_path, reference):
+    out = tmp_path / "g.h5"
+    journal = tmp_path / "g.h5.journal"
+    args = ["sweep", GROUND, "-o", out, *SMALL[:-2], "-j", "2", "--backend", "processes"]
+    proc = subprocess.Popen([*CW, *map(str, args)], stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
+    try:
+        _wait_for(lambda: journal.exists() and journal.read_text().count("\n") >= 4, 300)
+        children = subprocess.run(["pgrep", "-P", str(proc.pid)], capture_output=True, text=True).stdout.split()
+        assert children, "the processes backend should have started workers"
+    finally:
+        proc.send_signal(signal.SIGKILL)
+        proc.wait()
+
+    def alive():
+        return [c for c in children if Path(f"/proc/{c}").exists() and "zombie" not in _state(c)]
+
+    _wait_for(lambda: not alive(), 30)
+    assert not out.exists()
+    res = cw("sweep", GROUND, "-o", out, "--resume", *SMALL)
+    assert "resumed" in res.stdout
+    assert same_data(reference, out) == []
+
+
+def _state(pid: str) -> str:
+    try:
+        text = Path(f"/proc/{pid}/status").read_text()
+    except OSError:
+        return "zombie"
+    return "zombie" if "\nState:\tZ" in text else "running"
