@@ -371,6 +371,9 @@ def sweep(
     _check_output(output, _config_inputs(config, raw))
     if resume and fresh:
         raise ConfigError("--resume and --fresh: give one of them")
+    from ..results.textfiles import check_writable
+
+    check_writable(output)  # before hours of computing, not after
     text = resolved_yaml(case)
     sha = config_sha256(text)
     journal = Journal(output.with_name(output.name + ".journal"), sha, resume, fresh=fresh)

@@ -84,6 +84,21 @@ def _sync_folder(folder: Path) -> None:
         os.close(fd)
 
 
+def check_writable(path: Path | str) -> None:
+    """Fail now, not after the computation, when the folder of ``path`` cannot take a file
+    (missing and not creatable, read-only, no permission): :class:`OutputError`."""
+    path = Path(path)
+    folder = path.parent if str(path.parent) else Path(".")
+    while not folder.exists() and folder != folder.parent:
+        folder = folder.parent  # the folder is made at the write: probe the one it would be made in
+    try:
+        fd, probe = tempfile.mkstemp(prefix=f".{path.name}.", suffix=".probe", dir=folder)
+        os.close(fd)
+        os.unlink(probe)
+    except OSError as exc:
+        raise output_error(path, exc) from None
+
+
 def write_bytes_atomic(path: Path | str, data: bytes) -> None:
     """Write ``data`` atomically to ``path``."""
     with atomic_target(path) as tmp, open(tmp, "wb") as fh:

@@ -117,6 +117,25 @@ CASES = {
     "set_without_equals": (lambda t: ["validate", GROUND, "--set", "vehicle.speed"], 2, ["--set", "dotted.path=value"]),
     "set_unknown_key": (lambda t: ["validate", GROUND, "--set", "vehicle.sped=3"], 2, ["'vehicle.sped' is not a config key"]),
     "backend_unknown": (lambda t: ["sweep", GROUND, "--backend", "mpi", *SWEEP_OUT], 2, ["--backend", "mpi"]),
+    "config_is_a_folder": (lambda t: ["validate", str(t / "out")], 2, ["is a folder"]),
+    "unknown_vehicle_preset": (lambda t: ["validate", GROUND, "--set", "vehicle.source=bus_9000"], 2,
+                               ["vehicle.source", "bus_9000"]),
+    "bad_speed_unit": (lambda t: ["validate", GROUND, "--set", "vehicle.speed=80 knots"], 2,
+                       ["vehicle.speed", "knots"]),
+    "gust_window_without_gust": (lambda t: ["validate", GROUND, "--set", "wind.gust=null"], 2,
+                                 ["assessment.window", "wind.gust is null"]),
+    "negative_duration": (lambda t: ["validate", GROUND, "--set", "simulation.duration=-1"], 2,
+                          ["simulation.duration", "greater than 0"]),
+    "show_missing_file": (lambda t: ["show", str(t / "none.h5")], 2, ["none.h5", "not found"]),
+    "show_not_hdf5": (lambda t: ["show", _write(t / "x.h5", "plain text")], 2, ["x.h5", "not an HDF5 file"]),
+    "merge_not_a_shard": (lambda t: ["merge", _write(t / "x.h5", "plain text"), "-o", f"{t}/out/m.h5"], 2,
+                          ["x.h5"]),
+    "sweep_without_sweep_section": (lambda t: ["sweep", _write(t / "n.yaml", "seed: 3\n"), *SWEEP_OUT], 2,
+                                    ["n.yaml", "no 'sweep:' section"]),
+    "deviation_reference_unknown": (lambda t: ["validate", GROUND, "--set", "assessment.deviation_reference=tower"], 2,
+                                    ["assessment.deviation_reference"]),
+    "band_inverted": (lambda t: ["validate", GROUND, "--set", "sweep.band=[0.9, 0.1]"], 2, ["band"]),
+    "trim_gain_negative": (lambda t: ["validate", GROUND, "--set", "driver.trim_gain=-1"], 2, ["driver.trim_gain"]),
 }
 
 
@@ -140,7 +159,7 @@ def test_bad_input(case, tmp_path, monkeypatch):
 
 
 def test_bad_input_table_covers_every_class():
-    assert len(CASES) >= 35
+    assert len(CASES) >= 45
 
 
 def test_switching_a_union_kind_drops_the_other_kinds_keys(tmp_path):

@@ -148,16 +148,20 @@ def test_merge_and_plot_on_a_full_disk(tmp_path, reference):
         assert not (disk / "figs").exists()  # no empty folder left
 
 
-def test_read_only_output_folder(tmp_path):
+def test_read_only_output_folder(tmp_path, reference):
     with small_disk(tmp_path / "ro", size="64k") as disk:
         if disk is None:
             pytest.skip("no tmpfs can be mounted here (not root)")
         subprocess.run(["mount", "-o", "remount,ro", str(disk)], check=True)
         for args in (["run", GROUND, "-o", disk / "r.h5"], ["schema", "-o", disk / "s.json"],
-                     ["road", GROUND, "-o", disk / "road.h5"]):
+                     ["road", GROUND, "-o", disk / "road.h5"], ["plot", reference, "-o", disk / "figs"],
+                     ["sweep", GROUND, "-o", disk / "g.h5", *SMALL]):
             res = cw(*args, check=False)
-            assert res.returncode == 4, res.stdout + res.stderr
-            assert "read-only" in res.stderr and "Traceback" not in res.stdout + res.stderr
+            text = res.stdout + res.stderr
+            assert res.returncode == 4, text
+            assert "read-only" in res.stderr and "Traceback" not in text
+            assert res.stderr.count("read-only") == 1 and "joblib" not in text.lower()
+        assert sorted(p.name for p in disk.iterdir()) == []
 
 
 def test_kill_during_the_final_write_then_resume(tmp_path, reference):
