@@ -98,6 +98,7 @@ class Journal:
         self.sha = sha
         self.done: dict[str, tuple[int, dict[str, Any]]] = {}
         self.reused = 0
+        self._new = 0  # points recorded by this run
         self.found = False  # a journal was there to resume
         if self.path.is_dir():
             raise ConfigError(f"{self.path}: the sweep's journal path is a folder; remove it or choose another output")
@@ -166,13 +167,13 @@ class Journal:
     @property
     def recorded(self) -> int:
         """Points the journal holds: resumed plus newly recorded."""
-        return len(self.done) + getattr(self, "_new", 0)
+        return len(self.done) + self._new
 
     def record(self, point: Point, metrics: dict[str, Any]) -> None:
         if self._fh is None:
             self._open()
         self._fh.write(json.dumps({"id": point.id, "seed": point.seed, "metrics": _jsonable(metrics)}) + "\n")
-        self._new = getattr(self, "_new", 0) + 1
+        self._new += 1
         self._sync()
 
     def _sync(self, force: bool = False) -> None:
