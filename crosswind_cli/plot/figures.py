@@ -760,6 +760,12 @@ def _draw_critical(ctx: _Context) -> None:
     pad = max(5.0, 0.06 * (v_hi - v_lo)) if np.isfinite(v_lo) else 5.0
     fig, ax = ctx.figure(size=(10.0, 7.5))
     any_start = any_none = any_nonmono = False
+    n_real = int(c.attrs.get("realisations", 1))
+    lost_speed = (np.asarray(c["accident_vehicle_speed_lost"], dtype=float) if "accident_vehicle_speed_lost" in c
+                  else np.full(x.size, np.nan))
+    if np.isfinite(lost_speed).any():
+        ax.plot(x, lost_speed, color="black", ls="none", marker="X", ms=11, zorder=20,
+                label="lost before the window from this speed (leaves its lane; no verdict above it)")
     for k, crit in enumerate(criteria):
         colour, marker, size = CRITERION_STYLE.get(crit, (f"C{k}", "o", 6))
         y = np.asarray(c[f"accident_vehicle_speed_{crit}"], dtype=float)
@@ -800,7 +806,7 @@ def _draw_critical(ctx: _Context) -> None:
                 mfc=colour,
                 zorder=z,
             )
-        none = np.isnan(y)
+        none = np.isnan(y) & ~np.isfinite(lost_speed)  # where the vehicle is lost, 'lost' is drawn instead
         if np.any(none) and np.isfinite(v_hi):
             any_none = True
             ax.plot(
@@ -816,7 +822,7 @@ def _draw_critical(ctx: _Context) -> None:
                 zorder=z,
             )
         for xi, yi, nm in zip(x, y, nonmono, strict=True):
-            if nm > 0 and np.isfinite(yi):
+            if nm > 0 and np.isfinite(yi) and n_real == 1:  # with realisations the band shows the scatter
                 any_nonmono = True
                 ax.annotate(
                     "*",
@@ -961,7 +967,7 @@ def _draw_critical_comparison(ctx: _Context, groups: list[str], summary: str) ->
         ax.grid(alpha=0.3)
     for ax in axes[n:]:
         ax.set_visible(False)
-    fig.legend(loc="outside lower center", ncols=min(3, len(groups)), fontsize=8.5, frameon=False)
+    fig.legend(loc="outside lower center", ncols=1, fontsize=8.5, frameon=False)
     ctx.save(
         fig,
         "accident_speed_comparison.png",
