@@ -187,7 +187,7 @@ def crossing_seconds() -> tuple[float, float]:
     """Warm wall time of one full crossing of configs/bridge_crossing.yaml (60 km/h, 1693.8 m,
     about 102 s at dt = 1 ms, 50 modes) on one core; and the mean iterations per step."""
     from crosswind_cli.config.loading import load_case
-    from crosswind_cli.vehicle.simulate import simulate
+    from crosswind_cli.simulation import simulate
 
     case, _ = load_case(ROOT / "configs" / "bridge_crossing.yaml")
     simulate(case, base_dir=ROOT / "configs")  # modes, field, road and kernels warm

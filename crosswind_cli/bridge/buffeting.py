@@ -25,7 +25,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from ..config.models import CaseConfig
-from ..sweep.seeds import STREAM_WIND, stream_rng
+from ..seeds import STREAM_WIND, stream_rng
 from ..wind.turbulence import cached_field
 from .modal import ModalSystem, modal_damping, modal_newmark
 from .modes import BridgeModes, bridge_modes

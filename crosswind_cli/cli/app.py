@@ -190,7 +190,7 @@ def run(
     from ..assessment.safety import CRITERIA
     from ..config.loading import config_sha256, resolved_yaml
     from ..results.files import write_run
-    from ..vehicle.simulate import simulate
+    from ..simulation import simulate
 
     case, raw = _load(config, set_)
     _check_output(output, _config_inputs(config, raw))

@@ -106,8 +106,6 @@ def critical_table(critical: dict[str, Any], speed_range: tuple[float, float] | 
 def sweep_table(outcome) -> str:
     """Summary of a finished sweep for the terminal."""
     if outcome.kind == "fragility":
-        from ..sweep.fragility import fragility_table
-
         if outcome.fragility is None:
             return f"{len(outcome.points)} realisations of this shard; the fragility table comes with cw merge"
         return fragility_table(outcome.fragility)
@@ -237,3 +235,33 @@ def critical_from_group(attrs: dict[str, Any], cd: dict[str, Any]) -> dict[str, 
                 table[key] = cd[key]
         table[f"status_{k}"] = [x.decode() if isinstance(x, bytes) else str(x) for x in cd[f"status_{k}"]]
     return table
+
+
+def fragility_table(frag: dict[str, Any]) -> str:
+    """The table a traffic manager can act on: per vehicle speed and criterion, the median,
+    the dispersion and the wind speed at each probability level."""
+    levels = frag["levels"]
+    headers = ["vehicle speed [km/h]", "criterion", "median [m/s]", "beta"] + [f"wind at P={lev:g} [m/s]"
+                                                                                 for lev in levels]
+    rows = []
+    for a, v in enumerate(frag["vehicle_speeds"]):
+        for c in frag["criteria"]:
+            f = frag[c]
+            if f["status"][a] != "fitted":
+                rows.append([v * 3.6, c, f["status"][a].replace("_", " "), "-"] + ["-"] * len(levels))
+                continue
+            rows.append([v * 3.6, c, f["median"][a], f["beta"][a]] + [f["wind_at"][lev][a] for lev in levels])
+    note = (f"lognormal fragility from {frag['realisations']} turbulent realisations per point, "
+            f"{frag['wind_path']} {', '.join(f'{w:g}' for w in frag['winds'])}")
+    text = note + "\n" + format_table(headers, rows)
+    lost = np.asarray(frag.get("n_lost", 0))
+    failed = np.asarray(frag.get("n_failed", 0))
+    if lost.sum() or failed.sum():
+        per = "; ".join(f"{v * 3.6:g} km/h: " + ", ".join(f"{int(n)} at {w:g}" for n, w in zip(lost[a], frag["winds"],
+                                                                                             strict=True) if n)
+                        for a, v in enumerate(frag["vehicle_speeds"]) if lost[a].sum())
+        text += (f"\nnot counted in the accidents: {int(lost.sum())} realisations lost before the window (left the "
+                 f"lane or rolled over on the way{': ' + per if per else ''}), {int(failed.sum())} numerical "
+                 "failures; the accident probabilities are those given that the vehicle reaches the window in its "
+                 "lane, 'lost' is the probability that it does not")
+    return text

@@ -26,7 +26,7 @@ import numpy as np
 from joblib import Parallel, delayed
 
 from ..config.loading import ConfigError
-from ..vehicle.simulate import simulate
+from ..simulation import simulate
 from .points import Point
 
 

@@ -26,8 +26,15 @@ import numpy as np
 from ..assessment.safety import ASSESSED_STATUSES
 from ..config.loading import ConfigError
 from ..config.models import CaseConfig, FragilitySweep
-from .points import Point, check_sweep_size, make_point, parameter_count, parameter_values
-from .seeds import point_seed
+from ..seeds import point_seed
+from .points import (
+    Point,
+    check_sweep_size,
+    check_time_steps,
+    make_point,
+    parameter_count,
+    parameter_values,
+)
 
 
 def plan_fragility(case: CaseConfig, raw: dict[str, Any], where: str, base_dir) -> list[Point]:
@@ -51,8 +58,6 @@ def plan_fragility(case: CaseConfig, raw: dict[str, Any], where: str, base_dir) 
                 seed = point_seed(case.seed, f"{base.id};realisation={r}")
                 points.append(Point(values=values, case=base.case, seed=seed, base_dir=base_dir,
                                     road_seed=None if sweep.vary_road else case.seed))
-    from .studies import check_time_steps
-
     check_time_steps(points, where)
     return points
 
@@ -159,35 +164,3 @@ def aggregate(case: CaseConfig, points: list[Point], metrics: list[dict[str, Any
         out[c] = {"failures": k, "probability": prob, "ci_low": lo, "ci_high": hi, "median": np.array(med),
                   "beta": np.array(bet), "status": st, "wind_at": {lev: np.array(v) for lev, v in at.items()}}
     return out
-
-
-def fragility_table(frag: dict[str, Any]) -> str:
-    """The table a traffic manager can act on: per vehicle speed and criterion, the median,
-    the dispersion and the wind speed at each probability level."""
-    from ..results.show import format_table
-
-    levels = frag["levels"]
-    headers = ["vehicle speed [km/h]", "criterion", "median [m/s]", "beta"] + [f"wind at P={lev:g} [m/s]"
-                                                                                 for lev in levels]
-    rows = []
-    for a, v in enumerate(frag["vehicle_speeds"]):
-        for c in frag["criteria"]:
-            f = frag[c]
-            if f["status"][a] != "fitted":
-                rows.append([v * 3.6, c, f["status"][a].replace("_", " "), "-"] + ["-"] * len(levels))
-                continue
-            rows.append([v * 3.6, c, f["median"][a], f["beta"][a]] + [f["wind_at"][lev][a] for lev in levels])
-    note = (f"lognormal fragility from {frag['realisations']} turbulent realisations per point, "
-            f"{frag['wind_path']} {', '.join(f'{w:g}' for w in frag['winds'])}")
-    text = note + "\n" + format_table(headers, rows)
-    lost = np.asarray(frag.get("n_lost", 0))
-    failed = np.asarray(frag.get("n_failed", 0))
-    if lost.sum() or failed.sum():
-        per = "; ".join(f"{v * 3.6:g} km/h: " + ", ".join(f"{int(n)} at {w:g}" for n, w in zip(lost[a], frag["winds"],
-                                                                                             strict=True) if n)
-                        for a, v in enumerate(frag["vehicle_speeds"]) if lost[a].sum())
-        text += (f"\nnot counted in the accidents: {int(lost.sum())} realisations lost before the window (left the "
-                 f"lane or rolled over on the way{': ' + per if per else ''}), {int(failed.sum())} numerical "
-                 "failures; the accident probabilities are those given that the vehicle reaches the window in its "
-                 "lane, 'lost' is the probability that it does not")
-    return text

@@ -17,7 +17,7 @@ from typing import Any
 from ..config.loading import ConfigError, check_key_path, set_dotted, validate_case
 from ..config.models import CaseConfig, SweepParameter, ValueRange
 from ..config.units import parse_speed
-from .seeds import point_seed
+from ..seeds import point_seed
 
 SPEED_PATHS = {"vehicle.speed"}
 
@@ -143,3 +143,17 @@ def check_sweep_size(count: int, limit: int, what: str, where: str) -> None:
     if count > limit:
         raise ConfigError(f"{where}: sweep: {what} make {count} points, more than sweep.max_points = {limit}; "
                           "raise sweep.max_points to run it (at a few hundredths of a second per point and core)")
+
+
+def check_time_steps(points: list[Point], where: str) -> None:
+    """Refuse a sweep whose time step is beyond the vehicle's RK4 stability limit, before
+    anything runs (checked at the lowest and highest vehicle speed of the plan)."""
+    from ..vehicle.simulate import check_time_step
+
+    with_vehicle = [p for p in points if p.case.vehicle is not None]
+    if not with_vehicle:
+        return
+    lo = min(with_vehicle, key=lambda p: p.case.vehicle.speed)
+    hi = max(with_vehicle, key=lambda p: p.case.vehicle.speed)
+    for p in {id(lo): lo, id(hi): hi}.values():
+        check_time_step(p.case, where=f"{where} (sweep point {p.id})")

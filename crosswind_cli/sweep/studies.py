@@ -25,17 +25,18 @@ import numpy as np
 from ..assessment.safety import ASSESSED_STATUSES
 from ..config.loading import ConfigError
 from ..config.models import CaseConfig, CriticalSweep, GridSweep
+from ..seeds import point_seed
 from .execution import run_points
 from .points import (
     Point,
     check_sweep_size,
+    check_time_steps,
     make_point,
     parameter_count,
     parameter_values,
     range_count,
     range_values,
 )
-from .seeds import point_seed
 
 
 @dataclass
@@ -182,20 +183,6 @@ def plan_critical(case: CaseConfig, raw: dict[str, Any], where: str, base_dir: P
     ]
     check_time_steps(points, where)
     return points
-
-
-def check_time_steps(points: list[Point], where: str) -> None:
-    """Refuse a sweep whose time step is beyond the vehicle's RK4 stability limit, before
-    anything runs (checked at the lowest and highest vehicle speed of the plan)."""
-    from ..vehicle.simulate import check_time_step
-
-    with_vehicle = [p for p in points if p.case.vehicle is not None]
-    if not with_vehicle:
-        return
-    lo = min(with_vehicle, key=lambda p: p.case.vehicle.speed)
-    hi = max(with_vehicle, key=lambda p: p.case.vehicle.speed)
-    for p in {id(lo): lo, id(hi): hi}.values():
-        check_time_step(p.case, where=f"{where} (sweep point {p.id})")
 
 
 def plan_sweep(case: CaseConfig, raw: dict[str, Any], where: str, base_dir: Path | None) -> list[Point]:

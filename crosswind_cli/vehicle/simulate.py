@@ -1,5 +1,6 @@
 """One simulation of the lorry on the ground: config -> arrays -> RK4 kernel -> histories
-and safety metrics (thesis 4.6.1, Figure 4.9).
+and safety metrics (thesis 4.6.1, Figure 4.9). The runner of every kind of case (ground,
+crossing, bridge alone) is :mod:`crosswind_cli.simulation`.
 """
 
 from __future__ import annotations
@@ -17,7 +18,7 @@ from ..assessment.safety import SafetyMetrics, assess_safety, load_transfer_rati
 from ..config.loading import ConfigError
 from ..config.models import CaseConfig
 from ..road.roughness import RoadGrid, build_road
-from ..sweep.seeds import STREAM_ROAD, STREAM_WIND, stream_rng
+from ..seeds import STREAM_ROAD, STREAM_WIND, stream_rng
 from ..wind.inputs import build_wind_input
 from ..wind.turbulence import cached_field
 from . import layout as L
@@ -164,25 +165,22 @@ def prepare(case: CaseConfig, seed: int, min_length: float = 0.0, road_seed: int
     return p, road_z, road_geom, wind, s0
 
 
-def simulate(case: CaseConfig, seed: int | None = None, base_dir=None, road_seed: int | None = None) -> RunResult:
-    """Run one case: on the ground, or crossing the case's bridge (``coupling.crossing``).
+def simulate_ground(case: CaseConfig, seed: int | None = None, road_seed: int | None = None) -> RunResult:
+    """Run one case of the vehicle on the ground (the road, its wind and towers; no bridge).
 
     Parameters
     ----------
     case : CaseConfig
-        The validated case.
+        The validated case (``case.bridge`` must be null: a crossing is
+        :func:`crosswind_cli.simulation.simulate`'s).
     seed : int, optional
         Seed of the point's random streams; the case's ``seed`` by default.
-    base_dir : path, optional
-        Folder that relative bridge-file paths are taken from (the config's folder).
     road_seed : int, optional
         Seed of the road alone (a fragility sweep keeps one road for all wind realisations).
     """
-    seed = case.seed if seed is None else int(seed)
     if case.bridge is not None:
-        from ..coupling.crossing import simulate_crossing
-
-        return simulate_crossing(case, seed, base_dir, road_seed=road_seed)
+        raise ValueError("simulate_ground: the case has a bridge; run it with crosswind_cli.simulation.simulate")
+    seed = case.seed if seed is None else int(seed)
     p, road_z, road_geom, wind, s0 = prepare(case, seed, road_seed=road_seed)
     dt = case.simulation.time_step
     n_steps = int(round(case.end_time() / dt))

@@ -19,8 +19,9 @@ from crosswind_cli.config.loading import ConfigError, config_sha256, resolved_ya
 from crosswind_cli.config.models import CaseConfig  # noqa: E402
 from crosswind_cli.plot import plot_file  # noqa: E402
 from crosswind_cli.results.files import write_road, write_run, write_sweep, write_wind  # noqa: E402
+from crosswind_cli.simulation import simulate  # noqa: E402
 from crosswind_cli.sweep.studies import run_sweep  # noqa: E402
-from crosswind_cli.vehicle.simulate import road_for, simulate, wind_field_for  # noqa: E402
+from crosswind_cli.vehicle.simulate import road_for, wind_field_for  # noqa: E402
 
 PNG_SIGNATURE = b"\x89PNG\r\n\x1a\n"
 

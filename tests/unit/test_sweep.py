@@ -8,8 +8,8 @@ import pytest
 
 import crosswind_cli.sweep.studies as studies
 from crosswind_cli.config.loading import ConfigError, validate_case
+from crosswind_cli.seeds import point_seed, stream_rng
 from crosswind_cli.sweep.points import point_id
-from crosswind_cli.sweep.seeds import point_seed, stream_rng
 
 
 def test_point_ids_are_readable_and_stable():

@@ -98,7 +98,7 @@ def test_fits_recover_known_functions():
 
 
 def test_tower_run_records_the_passage(case_factory):
-    from crosswind_cli.vehicle.simulate import simulate
+    from crosswind_cli.simulation import simulate
 
     def run(varying):
         return simulate(case_factory(

@@ -12,16 +12,12 @@ import pytest
 from crosswind_cli.assessment.safety import assess_safety, window_reference
 from crosswind_cli.config.loading import ConfigError, load_case
 from crosswind_cli.config.models import Thresholds
+from crosswind_cli.simulation import simulate
 from crosswind_cli.sweep.studies import quantile_speeds, run_sweep
 from crosswind_cli.vehicle import layout as L
 from crosswind_cli.vehicle.kernel import integrate_vehicle
 from crosswind_cli.vehicle.model import tipping_angle
-from crosswind_cli.vehicle.simulate import (
-    assess_run,
-    check_time_step,
-    prepare,
-    simulate,
-)
+from crosswind_cli.vehicle.simulate import assess_run, check_time_step, prepare
 from crosswind_cli.vehicle.stability import rk4_step_limit
 
 from ..conftest import CONFIGS

@@ -11,7 +11,7 @@ from typer.testing import CliRunner
 from crosswind_cli.cli.app import app
 from crosswind_cli.comfort import weighted_rms
 from crosswind_cli.config.models import CaseConfig
-from crosswind_cli.vehicle.simulate import simulate
+from crosswind_cli.simulation import simulate
 
 BASE = {
     "simulation": {"time_step": 0.002, "distance": 400.0},

@@ -105,7 +105,7 @@ def lorry_on_beam(tmp_path, **crossing):
 def test_creeping_lorry_deflects_the_beam_as_its_static_axle_loads(tmp_path):
     """At 2 m/s over a 40 m simply supported beam (f1 = 3.2 Hz) the midspan deflection with
     the cg at midspan equals the static beam formula for the two axle loads within 1 %."""
-    from crosswind_cli.vehicle.simulate import simulate
+    from crosswind_cli.simulation import simulate
 
     case = lorry_on_beam(tmp_path)
     r = simulate(case)
@@ -129,7 +129,7 @@ def test_creeping_lorry_deflects_the_beam_as_its_static_axle_loads(tmp_path):
 
 def test_iteration_tolerance_and_loud_failure(tmp_path):
     from crosswind_cli.coupling.crossing import CouplingError
-    from crosswind_cli.vehicle.simulate import simulate
+    from crosswind_cli.simulation import simulate
 
     loose = simulate(lorry_on_beam(tmp_path, tolerance=1e-4))
     tight = simulate(lorry_on_beam(tmp_path, tolerance=1e-13, max_iterations=50))
@@ -150,7 +150,7 @@ def test_coupled_kernel_interpreted_equals_jitted(tmp_path):
     code = f"""
 import json, sys
 from crosswind_cli.config.models import CaseConfig
-from crosswind_cli.vehicle.simulate import simulate
+from crosswind_cli.simulation import simulate
 case = CaseConfig.model_validate({{"vehicle": {{"speed": 20.0}}, "wind": {{"mean_speed": 8.0, "gust": None}},
     "road": {{"kind": "plane", "length": 128.0, "width": 3.0}}, "assessment": {{"window": "all"}},
     "simulation": {{"time_step": 0.002, "duration": 1.0}},

@@ -7,7 +7,7 @@ import numpy as np
 import pytest
 
 from crosswind_cli.config.models import CaseConfig
-from crosswind_cli.vehicle.simulate import simulate
+from crosswind_cli.simulation import simulate
 from tests.conftest import interpreted_and_jitted
 
 
@@ -98,7 +98,7 @@ def test_kernel_interpreted_equals_jitted():
 import json, sys
 import numpy as np
 from crosswind_cli.config.models import CaseConfig
-from crosswind_cli.vehicle.simulate import simulate
+from crosswind_cli.simulation import simulate
 case = CaseConfig.model_validate({"road": {"kind": "plane", "length": 128.0, "width": 3.0},
     "simulation": {"duration": 5.06, "time_step": 0.002}, "wind": {"gust": {"start": 5.0, "speed": 30}},
     "driver": {"reaction_time": 0.02}})

@@ -13,14 +13,14 @@ from typing import Any
 
 import numpy as np
 
-from ..config.loading import set_dotted, validate_case
-from ..vehicle.simulate import simulate
-from .analyses import analysis
-from .report import Finding, StudyResult, fmt, markdown_table
+from ...config.loading import set_dotted, validate_case
+from ...simulation import simulate
+from ..report import Finding, StudyResult, fmt, markdown_table
+from .registry import analysis
 
 
 def _critical(raw: dict[str, Any], overrides: dict[str, Any], base_dir: Path, jobs):
-    from ..sweep.studies import run_sweep
+    from ...sweep.studies import run_sweep
 
     data = copy.deepcopy(raw)
     for path, value in overrides.items():

@@ -10,36 +10,18 @@ from __future__ import annotations
 import copy
 import itertools
 import math
-from collections.abc import Callable
-from pathlib import Path
-from typing import Any
 
 import numpy as np
 
-from ..config.loading import set_dotted, validate_case
-from ..config.models import CaseConfig
-from ..vehicle.simulate import RunResult, simulate
-from .report import Comparison, Finding, StudyResult, fmt, markdown_table
-
-Analysis = Callable[[CaseConfig, dict[str, Any], dict[str, Any], Path, int], StudyResult]
-ANALYSES: dict[str, Analysis] = {}
-
-
-def analysis(name: str):
-    def register(func: Analysis) -> Analysis:
-        ANALYSES[name] = func
-        return func
-
-    return register
-
-
-def variant(raw: dict[str, Any], overrides: dict[str, Any], base_dir: Path, where: str) -> CaseConfig:
-    """The base config with dotted-path overrides applied."""
-    data = copy.deepcopy(raw)
-    data.pop("sweep", None)
-    for path, value in overrides.items():
-        set_dotted(data, path, value)
-    return validate_case(data, where, base_dir)
+from ...config.loading import set_dotted
+from ...config.models import CaseConfig
+from ...simulation import simulate
+from ...vehicle.simulate import RunResult
+from ..report import Comparison, Finding, StudyResult, fmt, markdown_table
+from .common import peak as _peak
+from .common import spearman as _spearman
+from .common import variant
+from .registry import analysis
 
 
 def off_road_intervals(t: np.ndarray, fz: np.ndarray, t_from: float = -math.inf) -> list[tuple[float, float]]:
@@ -401,16 +383,6 @@ def category_span(category: str) -> tuple[int, int]:
     return min(idx), max(idx)
 
 
-def _spearman(x, y) -> float:
-    """Spearman's rank correlation over the pairs where both are finite (a run whose comfort
-    is not evaluated has NaN)."""
-    from scipy.stats import spearmanr
-
-    x, y = np.asarray(x, dtype=float), np.asarray(y, dtype=float)
-    ok = np.isfinite(x) & np.isfinite(y)
-    return float(spearmanr(x[ok], y[ok]).statistic)
-
-
 @analysis("comfort_speed")
 def comfort_speed(case, raw, thesis, base_dir, jobs) -> StudyResult:
     from ..sweep.studies import run_sweep
@@ -477,14 +449,6 @@ def comfort_speed(case, raw, thesis, base_dir, jobs) -> StudyResult:
 # ---------------------------------------------------------------------------------------
 # 7. seat-acceleration and steer spectra (4.7.3.1, 4.7.3.2)
 # ---------------------------------------------------------------------------------------
-
-
-def _peak(f, a, lo, hi):
-    sel = (f >= lo) & (f <= hi)
-    if not sel.any():
-        return math.nan, math.nan
-    k = int(np.argmax(a[sel]))
-    return float(f[sel][k]), float(a[sel][k])
 
 
 def _smooth(a, width):
@@ -687,6 +651,3 @@ def bridge_modal_convergence(case, raw, thesis, base_dir, jobs) -> StudyResult:
                                                           [[int(K.shape[0]), n_steps, t_full]])))
     return res
 
-
-# the chapter 6 analyses register themselves on import
-from . import crossing_analyses, tower_analyses, verdict_analyses  # noqa: E402,F401,I001

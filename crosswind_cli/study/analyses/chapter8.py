@@ -10,10 +10,12 @@ import math
 
 import numpy as np
 
-from ..config.loading import validate_case
-from ..vehicle.simulate import RunResult, simulate
-from .analyses import analysis, variant
-from .report import Comparison, Finding, StudyResult, fmt, markdown_table
+from ...config.loading import validate_case
+from ...simulation import simulate
+from ...vehicle.simulate import RunResult
+from ..report import Comparison, Finding, StudyResult, fmt, markdown_table
+from .common import variant
+from .registry import analysis
 
 
 def tower_windows(r: RunResult, case) -> list[np.ndarray]:
@@ -180,8 +182,8 @@ def _at_or_below(statement: str, winds, tower: np.ndarray, ground: np.ndarray) -
 
 @analysis("tower_accident_speed")
 def tower_accident_speed(case, raw, thesis, base_dir, jobs) -> StudyResult:
-    from ..results.show import critical_table
-    from ..sweep.studies import run_sweep
+    from ...results.show import critical_table
+    from ...sweep.studies import run_sweep
 
     outcome = run_sweep(case, raw, "study", base_dir, jobs=jobs)
     tower = outcome.critical
@@ -257,8 +259,8 @@ def tower_accident_speed(case, raw, thesis, base_dir, jobs) -> StudyResult:
 
 @analysis("fragility")
 def fragility_study(case, raw, thesis, base_dir, jobs) -> StudyResult:
-    from ..sweep.fragility import fragility_table
-    from ..sweep.studies import run_sweep
+    from ...results.show import fragility_table
+    from ...sweep.studies import run_sweep
 
     outcome = run_sweep(case, raw, "study", base_dir, jobs=jobs)
     frag = outcome.fragility

@@ -11,12 +11,16 @@ import tempfile
 
 import numpy as np
 
-from ..comfort import amplitude_spectrum
-from ..config.loading import validate_case
-from ..coupling.crossing import simulate_crossing
-from ..vehicle.simulate import RunResult, simulate
-from .analyses import _peak, _spearman, analysis, variant
-from .report import Comparison, Finding, StudyResult, fmt, markdown_table
+from ...comfort import amplitude_spectrum
+from ...config.loading import validate_case
+from ...coupling.crossing import simulate_crossing
+from ...simulation import simulate
+from ...vehicle.simulate import RunResult
+from ..report import Comparison, Finding, StudyResult, fmt, markdown_table
+from .common import peak as _peak
+from .common import spearman as _spearman
+from .common import variant
+from .registry import analysis
 
 
 def deck_times(r: RunResult, x0: float, length: float) -> dict[str, float]:
@@ -224,7 +228,7 @@ def coefficient_combinations(case, raw, thesis, base_dir, jobs) -> StudyResult:
 
 @analysis("comfort_bridge_ground")
 def comfort_bridge_ground(case, raw, thesis, base_dir, jobs) -> StudyResult:
-    from ..sweep.studies import run_sweep
+    from ...sweep.studies import run_sweep
 
     bridge = run_sweep(case, raw, "study (bridge)", base_dir, jobs=jobs)
     ground_raw = dict(raw, bridge=None)
@@ -291,8 +295,8 @@ def comfort_bridge_ground(case, raw, thesis, base_dir, jobs) -> StudyResult:
 
 @analysis("vbi_verification")
 def vbi_verification(case, raw, thesis, base_dir, jobs) -> StudyResult:
-    from ..coupling.sprung_mass import GRAVITY
-    from ..coupling.verification import (
+    from ...coupling.sprung_mass import GRAVITY
+    from ...coupling.verification import (
         Beam,
         moving_force_midspan,
         simply_supported_beam_file,
