@@ -32,7 +32,14 @@ def import_graph() -> dict[str, set[str]]:
             elif isinstance(node, ast.Import):
                 targets = [a.name for a in node.names]
             graph[m].update(t for t in targets if t in mods and t != m)
+            if isinstance(node, ast.ImportFrom) and (node.level or targets[0].startswith("crosswind_cli")):
+                folder = ROOT.parent.joinpath(*targets[0].split("."))
+                if targets[0] not in mods and not folder.is_dir():  # a module, or a (namespace) package
+                    UNRESOLVED.append(f"{m}: {targets[0]}")
     return graph
+
+
+UNRESOLVED: list[str] = []
 
 
 def circles(graph: dict[str, set[str]]) -> list[set[str]]:
@@ -76,6 +83,14 @@ def test_the_graph_is_read():
     graph = import_graph()
     assert "crosswind_cli.simulation" in graph
     assert "crosswind_cli.vehicle.simulate" in graph["crosswind_cli.simulation"]
+
+
+def test_every_import_of_the_package_resolves():
+    """An import of a module of crosswind_cli that does not exist (e.g. a relative import left
+    one level short after a move) fails only when its function runs: catch it here."""
+    UNRESOLVED.clear()
+    import_graph()
+    assert not UNRESOLVED, UNRESOLVED
 
 
 def test_no_new_import_circles():

@@ -226,8 +226,8 @@ def roughness_effects(case, raw, thesis, base_dir, jobs) -> StudyResult:
 
 @analysis("accident_speed")
 def accident_speed(case, raw, thesis, base_dir, jobs) -> StudyResult:
-    from ..results.show import critical_table
-    from ..sweep.studies import run_sweep
+    from ...results.show import critical_table
+    from ...sweep.studies import run_sweep
 
     outcome = run_sweep(case, raw, "study", base_dir, jobs=jobs)
     c = outcome.critical
@@ -285,7 +285,7 @@ def accident_speed(case, raw, thesis, base_dir, jobs) -> StudyResult:
 
 @analysis("natural_frequencies")
 def natural_frequencies(case, raw, thesis, base_dir, jobs) -> StudyResult:
-    from ..vehicle.linearise import natural_modes
+    from ...vehicle.linearise import natural_modes
 
     modes = natural_modes(case)
     res = StudyResult()
@@ -385,7 +385,7 @@ def category_span(category: str) -> tuple[int, int]:
 
 @analysis("comfort_speed")
 def comfort_speed(case, raw, thesis, base_dir, jobs) -> StudyResult:
-    from ..sweep.studies import run_sweep
+    from ...sweep.studies import run_sweep
 
     outcome = run_sweep(case, raw, "study", base_dir, jobs=jobs)
     all_speeds = np.array([pt.case.vehicle.speed * 3.6 for pt in outcome.points])
@@ -531,7 +531,7 @@ def comfort_spectra(case, raw, thesis, base_dir, jobs) -> StudyResult:
 
 
 def _first_modes(bridge_cfg, n_modes):
-    from ..bridge.modes import bridge_modes
+    from ...bridge.modes import bridge_modes
 
     m = bridge_modes(bridge_cfg, n_modes)
     out = {}
@@ -543,7 +543,7 @@ def _first_modes(bridge_cfg, n_modes):
 
 @analysis("bridge_modes")
 def bridge_modes_study(case, raw, thesis, base_dir, jobs) -> StudyResult:
-    from ..config.bridge import BridgeConfig
+    from ...config.bridge import BridgeConfig
 
     n = int(thesis.get("n_modes", 40))
     m, first = _first_modes(case.bridge, n)
@@ -583,9 +583,9 @@ def bridge_modes_study(case, raw, thesis, base_dir, jobs) -> StudyResult:
 def bridge_modal_convergence(case, raw, thesis, base_dir, jobs) -> StudyResult:
     import scipy.sparse
 
-    from ..bridge import newmark, rayleigh_coefficients
-    from ..bridge.modal import modal_damping, modal_newmark
-    from ..bridge.modes import bridge_modes
+    from ...bridge import newmark, rayleigh_coefficients
+    from ...bridge.modal import modal_damping, modal_newmark
+    from ...bridge.modes import bridge_modes
 
     spec = thesis.get("load", {})
     force = float(spec.get("force", 300e3))
