@@ -28,9 +28,8 @@ from dataclasses import dataclass, field
 import numpy as np
 
 from ..config.bridge import CableStayedBridge
+from ..constants import GRAVITY
 from .elements import ernst_modulus
-
-GRAVITY = 9.81
 
 
 @dataclass

@@ -20,11 +20,10 @@ import numpy as np
 from numba import njit
 
 from ..bridge.newmark import _lu_solve, newmark_history_load, newmark_velocity_acceleration
+from ..constants import GRAVITY
 from ..vehicle.kernel import _blend, deck_surface
 from ..vehicle.layout import N_WINDOW_COLS
 from .kernel import accept_iterate, deck_window, shape_values
-
-GRAVITY = 9.81
 
 
 @njit(cache=True, error_model="numpy")

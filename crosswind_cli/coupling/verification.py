@@ -25,7 +25,8 @@ import scipy.linalg
 import yaml
 from scipy.integrate import solve_ivp
 
-from .sprung_mass import GRAVITY, cross_sprung_mass
+from ..constants import GRAVITY
+from .sprung_mass import cross_sprung_mass
 
 
 @dataclass(frozen=True)

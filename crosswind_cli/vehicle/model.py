@@ -19,6 +19,7 @@ from scipy import optimize
 from ..aerodynamics.coefficients import pack_coefficients
 from ..config.loading import ConfigError
 from ..config.models import CaseConfig
+from ..constants import GRAVITY
 from ..road.roughness import RoadGrid
 from ..wind.inputs import WindInput
 from . import layout as L
@@ -29,8 +30,6 @@ class EquilibriumError(ConfigError):
     """The vehicle described by the inputs has no static equilibrium on the road."""
 
 
-GRAVITY = 9.81
-"""Gravitational acceleration g [m/s^2]."""
 
 
 def tipping_angle(vp) -> float:

@@ -295,7 +295,7 @@ def comfort_bridge_ground(case, raw, thesis, base_dir, jobs) -> StudyResult:
 
 @analysis("vbi_verification")
 def vbi_verification(case, raw, thesis, base_dir, jobs) -> StudyResult:
-    from ...coupling.sprung_mass import GRAVITY
+    from ...constants import GRAVITY
     from ...coupling.verification import (
         Beam,
         moving_force_midspan,

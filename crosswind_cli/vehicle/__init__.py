@@ -1,0 +1,1 @@
+"""The road vehicle (thesis 4.2-4.5): parameters -> arrays, the RK4 kernel, its static equilibrium and stability limit."""
