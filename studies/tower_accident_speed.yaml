@@ -46,11 +46,11 @@ config:
 thesis: {}
 discussion: |
   Figure 8.28 is a plot; its findings are checked on the medians of ten road realisations
-  (thirty for the ground comparison, as configs/ground.yaml). Between two seeds the ten
-  realisations' medians of the tower's course deviation moved by 2 km/h (105 against 103
-  km/h at 15 m/s; 133 against 130 without the tower) and the 'lost' speeds not at all;
-  the axle and wheel criteria by up to 8 km/h, and at 10 m/s one seed's median axle
-  overturning (145 km/h) is the other's 'none'.
+  (thirty for the ground comparison, as configs/ground.yaml). A two-seed check made once
+  for this release (not repeated by this study; studies/critical_realisations.md does it
+  for the ground) moved the ten realisations' medians of the tower's course deviation by
+  2 km/h and the 'lost' speeds not at all; the axle and wheel criteria by up to 8 km/h,
+  and at 10 m/s one seed's median axle overturning was the other's 'none'.
   Two definitions changed the tower's verdicts from the earlier table, where course deviation
   read "<=20" (the range's first speed) for every wind from 15 m/s. The course deviation is
   now measured from the cg's position on entering the tower's window: the thesis's

@@ -196,7 +196,8 @@ def write_critical_group(f, name: str, c: dict) -> None:
                       f"lowest vehicle speed at which {what}{median}; NaN: none in range")
         write_dataset(cg, f"status_{crit}", np.array(c[f"status_{crit}"], dtype=object), "1",
                       "found | at_range_start (fails at the lowest speed) | found_above_unassessed (the speeds below "
-                      "do not count) | none_in_range")
+                      "do not count) | found_coarse (the bisection stopped at a speed whose verdict does not "
+                      "count: the accident speed is at most this, above the last pass) | none_in_range")
         write_dataset(cg, f"non_monotone_{crit}", np.asarray(c[f"non_monotone_{crit}"]).astype(np.int64), "1",
                       "grid speeds above the first failure that pass (summed over the realisations)")
         cols += [f"accident_vehicle_speed_{crit}", f"status_{crit}", f"non_monotone_{crit}"]

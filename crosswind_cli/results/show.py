@@ -45,6 +45,8 @@ def _accident_cell(value: float, status: str, non_monotone: int, low: float | No
     text = "none" if math.isnan(value) else f"{value:.0f}"
     if status == "at_range_start" and not math.isnan(value):
         text = "<=" + text
+    if status in ("found_coarse", "found_above_unassessed") and not math.isnan(value):
+        text = "<=" + text  # an uncounted speed lies below: the accident speed is at most this
     if non_monotone:
         text += "*"
     if low is not None and not (math.isnan(value) and math.isnan(low) and math.isnan(high)):
@@ -100,6 +102,8 @@ def critical_table(critical: dict[str, Any], speed_range: tuple[float, float] | 
                  "lost speed L; 'lost': lost at every speed)")
     if failed.any():
         note += "; failed points = runs that failed numerically (no verdict, never counted)"
+    if any(st in ("found_coarse", "found_above_unassessed") for c in crits for st in critical[f"status_{c}"]):
+        note += "; '<=' beside an uncounted speed: the search stopped at a speed whose verdict does not count"
     return note + "\n" + format_table(headers, rows)
 
 

@@ -307,9 +307,12 @@ def run_critical(
                 status[key] = "found"
                 brackets[key] = [speeds[below[-1]], speeds[first]]
 
-    # 3. bisection rounds, all open brackets in parallel; each speed simulated once; a
-    # midpoint whose verdict does not count closes the bracket from above (conservative)
+    # 3. bisection rounds, all open brackets in parallel; each speed simulated once. A
+    # midpoint whose verdict does not count (lost, failed) is neither a pass nor a failure:
+    # its bracket stops there and reports its upper end, a counted failure
+    # ('found_coarse': the accident speed lies in the bracket, not resolved to the step)
     base = speeds[0]
+    stopped: set[tuple[int, int, str]] = set()
 
     def midpoint(lo: float, hi: float) -> float:
         """Middle of a bracket on the resolution grid anchored at the first speed."""
@@ -323,7 +326,7 @@ def run_critical(
         round_no += 1
         wanted: dict[tuple[int, int, float], float] = {}
         for (oi, r, _crit), (lo, hi) in brackets.items():
-            if hi - lo > res * (1 + 1e-9):
+            if hi - lo > res * (1 + 1e-9) and (oi, r, _crit) not in stopped:
                 mid = midpoint(lo, hi)
                 k = (oi, r, _speed_key(mid))
                 if k not in known:
@@ -341,10 +344,14 @@ def run_critical(
             order.append((round_no, k[0], k[1], wanted[k]))
         for key, (lo, hi) in list(brackets.items()):
             oi, r, crit = key
-            if hi - lo > res * (1 + 1e-9):
+            if hi - lo > res * (1 + 1e-9) and key not in stopped:
                 mid = midpoint(lo, hi)
                 flag = _flag(known[(oi, r, _speed_key(mid))], crit)
-                brackets[key] = [lo, mid] if flag is not False else [mid, hi]
+                if flag is None:
+                    stopped.add(key)
+                    status[key] = "found_coarse"
+                else:
+                    brackets[key] = [lo, mid] if flag else [mid, hi]
 
     failed = {oi: sum(1 for (o, _r, _v), m in known.items() if o == oi and m.get("status") == "failed_numerics")
               for oi in sel}

@@ -8,6 +8,8 @@ wind from the right, W1/W2 upwind and W3/W4 downwind.
 
 from __future__ import annotations
 
+from ..aerodynamics.tower_shielding import TOWER_BLOCK
+
 # ---- state vector (27) --------------------------------------------------------------
 S_X, S_Y, S_Z = 0, 1, 2            # body cg position in the earth frame (ECS) [m]
 S_ROLL, S_PITCH, S_YAW = 3, 4, 5   # Euler angles phi, theta, psi (yaw-pitch-roll sequence, 4.4) [rad]
@@ -52,7 +54,7 @@ P_DECK_DCOEF = 125              # 5 x 4: its incidence derivatives
 P_DECK_YAW_MIN, P_DECK_YAW_MAX, P_DECK_YAW_SCALE = 145, 146, 147
 P_WIND_RAMP = 148               # time over which the mean wind rises from the onset [s]
 P_TOWERS = 149                  # the tower block (aerodynamics.tower_shielding.TOWER_BLOCK entries)
-N_TOWER_BLOCK = 216
+N_TOWER_BLOCK = TOWER_BLOCK    # the tower block's length, as aerodynamics.tower_shielding lays it out
 P_LAMBDA3 = P_TOWERS + N_TOWER_BLOCK   # driver's trim (integral) gain on the lane offset [rad/(m s)]
 P_ROLL_LIMIT = P_LAMBDA3 + 1    # |roll| beyond which the run ends: the vehicle has rolled over [rad]
 P_LATERAL_LIMIT = P_LAMBDA3 + 2  # |Y - target| beyond which the run ends: off the road [m]
@@ -90,8 +92,6 @@ END_COMPLETED = 0               # ran to its last step
 END_NON_FINITE = 1              # the state became NaN or infinite, or diverged (kernel.MAX_RATE): a numerical failure
 END_ROLLED_OVER = 2             # |roll| passed the tipping angle (the model holds no further)
 END_LEFT_ROAD = 3               # the cg left the road (|Y - target| past the limit)
-END_NAMES = {END_COMPLETED: "completed", END_NON_FINITE: "non_finite", END_ROLLED_OVER: "rolled_over",
-             END_LEFT_ROAD: "left_road"}
 
 # ---- deck geometry passed to the kernel on a bridge (coupling.crossing) ---------------
 D_ON = 0                        # 1.0 when a deck exists

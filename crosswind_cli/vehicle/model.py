@@ -30,8 +30,6 @@ class EquilibriumError(ConfigError):
     """The vehicle described by the inputs has no static equilibrium on the road."""
 
 
-
-
 def tipping_angle(vp) -> float:
     """Static tipping angle atan(b_1 / (h_a + h_1)) [rad]: the roll at which the cg passes over
     the tyres of one side (the cg stands h_1 above the wheel centres, h_a above the road)."""

@@ -261,3 +261,32 @@ def test_failed_and_lost_points_are_never_counted(monkeypatch):
     assert c["status_axle_overturning"][0] == "at_range_start"
     text = critical_table(c)
     assert "failed points" in text and "lost" in text
+
+
+def test_an_uncounted_bisection_point_is_never_taken_for_a_failure(monkeypatch):
+    """Every bisection midpoint fails numerically: each bracket stops at its coarse grid's
+    first failure ('found_coarse'), which is a counted failure, never the failed point."""
+    import crosswind_cli.sweep.studies as studies
+
+    real = studies.run_points
+
+    def doctored(points, *args, **kwargs):
+        out = real(points, *args, **kwargs)
+        for p, m in zip(points, out, strict=True):
+            v = dict(p.values)["vehicle.speed"] * 3.6
+            if abs(v / 20.0 - round(v / 20.0)) > 1e-6:  # not on the 20 km/h grid: a bisection point
+                m.update(status="failed_numerics", overturning=True, axle_overturning=True)
+        return out
+
+    monkeypatch.setattr(studies, "run_points", doctored)
+    sets = ["sweep.outer.values=[25]", "sweep.vehicle_speed={start: 40 km/h, stop: 140 km/h, step: 20 km/h}",
+            "sweep.resolution=1 km/h", "sweep.criteria=[overturning]", "sweep.realisations=1"]
+    case, raw = load_case(GROUND, sets)
+    out = run_sweep(case, raw, "test", CONFIGS, jobs=1)
+    c = out.critical
+    assert c["status_overturning"][0] == "found_coarse"
+    v = c["accident_vehicle_speed_overturning"][0]
+    grid = {round(dict(p.values)["vehicle.speed"] * 3.6, 6): m for p, m in zip(out.points, out.metrics, strict=True)}
+    assert abs(v / 20.0 - round(v / 20.0)) < 1e-9 and grid[round(v, 6)]["overturning"]  # a counted failure
+    assert grid[round(v, 6)]["status"] == "ok"
+    assert c["failed_points"][0] == 1  # the one midpoint tried, then the bracket stopped
