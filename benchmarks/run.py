@@ -95,13 +95,12 @@ def modal_newmark_us_per_step(n_modes: int = 50) -> float:
 def bridge_buffeting_seconds() -> float:
     """100 s of the bridge alone under 10 m/s turbulent wind (buffeting and self-excited
     loads), dt = 1 ms, 50 modes (warm)."""
-    from crosswind_cli.bridge.buffeting import simulate_bridge
-    from crosswind_cli.config.loading import load_case
+    from crosswind_cli.case import Case
 
-    case, _ = load_case(ROOT / "configs" / "bridge_buffeting.yaml")
-    simulate_bridge(case)  # modes, field and kernels warm
+    case = Case.from_file(ROOT / "configs" / "bridge_buffeting.yaml")
+    case.simulate()  # modes, field and kernels warm
     t0 = time.perf_counter()
-    simulate_bridge(case)
+    case.simulate()
     return time.perf_counter() - t0
 
 
@@ -186,31 +185,29 @@ def opensees_transient_ms_per_step(n_steps: int = 1000) -> float | None:
 def crossing_seconds() -> tuple[float, float]:
     """Warm wall time of one full crossing of configs/bridge_crossing.yaml (60 km/h, 1693.8 m,
     about 102 s at dt = 1 ms, 50 modes) on one core; and the mean iterations per step."""
-    from crosswind_cli.config.loading import load_case
-    from crosswind_cli.simulation import simulate
+    from crosswind_cli.case import Case
 
-    case, _ = load_case(ROOT / "configs" / "bridge_crossing.yaml")
-    simulate(case, base_dir=ROOT / "configs")  # modes, field, road and kernels warm
+    case = Case.from_file(ROOT / "configs" / "bridge_crossing.yaml")
+    case.simulate()  # modes, field, road and kernels warm
     t0 = time.perf_counter()
-    r = simulate(case, base_dir=ROOT / "configs")
+    r = case.simulate()
     return time.perf_counter() - t0, float(r.iterations.mean())
 
 
 def sweep_speedup(n_points: int = 100, backend: str = "threads") -> tuple[float, float, float]:
     """Warm wall time of a 100-point sweep (tower passages in turbulent wind) with 1 and 2
     jobs, in-process (start-up excluded), and the speed-up (best of two repeats each)."""
-    from crosswind_cli.config.loading import load_case
-    from crosswind_cli.sweep.studies import run_sweep
+    from crosswind_cli.case import Case
 
     path = ROOT / "configs" / "fragility_tower.yaml"
     overrides = ["sweep.wind.values=[12]", "sweep.vehicle_speeds=[80 km/h]", f"sweep.realisations={n_points}"]
-    case, raw = load_case(path, overrides)
-    run_sweep(case, raw, str(path), path.parent, jobs=2, backend=backend)  # warm: kernels, road, workers
+    case = Case.from_file(path, overrides)
+    case.sweep(jobs=2, backend=backend)  # warm: kernels, road, workers
     times = {1: [], 2: []}
     for _ in range(2):
         for jobs in (1, 2):
             t0 = time.perf_counter()
-            run_sweep(case, raw, str(path), path.parent, jobs=jobs, backend=backend)
+            case.sweep(jobs=jobs, backend=backend)
             times[jobs].append(time.perf_counter() - t0)
     t1, t2 = min(times[1]), min(times[2])
     return t1, t2, t1 / t2

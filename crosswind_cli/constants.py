@@ -1,8 +1,15 @@
-"""Physical constants every model of cw shares (SI units)."""
+"""Constants every layer of cw shares: physical constants (SI units) and the names of the
+accident criteria (thesis 2.4.1 and 4.7.2), defined once here."""
 
 from __future__ import annotations
 
 GRAVITY = 9.81
 """Gravitational acceleration g [m/s^2]; the thesis's value (Table 4.2 loads, 6.3 dead loads)."""
 
-__all__ = ["GRAVITY"]
+CRITERIA: tuple[str, ...] = ("overturning", "axle_overturning", "wheel_unloading", "course_deviation", "rotation")
+"""The accident criteria, in the order results list them: overturning (|LTR_v| >= 1, 4.54),
+axle overturning (|LTR_f| or |LTR_r| >= 1, 4.53), wheel unloading (a wheel's load falls to
+the threshold), course deviation (lateral displacement beyond its limit) and rotation (yaw
+beyond its limit); the thresholds are ``assessment.thresholds``."""
+
+__all__ = ["CRITERIA", "GRAVITY"]

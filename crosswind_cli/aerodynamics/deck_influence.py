@@ -22,19 +22,74 @@ import yaml
 
 @functools.lru_cache(maxsize=1)
 def influence_table() -> dict:
-    """The packaged Tables 6.1-6.3."""
+    """The packaged Tables 6.1-6.3 (``data/aero/deck_influence.yaml``), read once.
+
+    Returns
+    -------
+    dict
+        ``segments`` (the segment numbers j = -10..10 [-]), ``yaw_range`` (the CFD's 30-90
+        deg [deg]), ``segment_length_in_vehicle_lengths`` (1/3 [-]) and, under ``drag``,
+        ``lift`` and ``moment``, the constants (C_ij0, C_ij1, C_ij2) of each segment's
+        quadratic R_ij(alpha_wv) [-, 1/deg, 1/deg^2].
+
+    References
+    ----------
+    Thesis 6.4.1, equation 6.21, Tables 6.1 to 6.3.
+    """
     text = (resources.files("crosswind_cli") / "data" / "aero" / "deck_influence.yaml").read_text(encoding="utf-8")
     return yaml.safe_load(text)
 
 
 def vehicle_wind_angle(wind_speed: float, vehicle_speed: float) -> float:
-    """alpha_wv = atan(U / V) [deg]; 90 deg for a vehicle at rest."""
+    """Vehicle-wind angle alpha_wv = atan(U / V), the angle the table is fitted against.
+
+    Parameters
+    ----------
+    wind_speed : float
+        Mean wind speed U normal to the road [m/s]; its sign is ignored.
+    vehicle_speed : float
+        Vehicle speed V [m/s]; its sign is ignored.
+
+    Returns
+    -------
+    float
+        alpha_wv [deg], in [0, 90]; 90 deg for a vehicle at rest.
+
+    References
+    ----------
+    Thesis 6.4.1, equations 6.16 and 6.17.
+    """
     return math.degrees(math.atan2(abs(wind_speed), abs(vehicle_speed)))
 
 
 def segment_factors(alpha_wv_deg: float, vehicle_length: float, table: dict | None = None):
-    """The influence factors of every segment at a vehicle-wind angle: (R, segment length,
-    first segment number), R of shape (3, n_segments) for drag, lift and moment [-, m, -]."""
+    """The influence factors of every segment at a vehicle-wind angle.
+
+    R_ij(alpha_wv) = C_ij0 + C_ij1 alpha_wv + C_ij2 alpha_wv^2 (6.21) for i = drag, lift,
+    moment and each segment j, with alpha_wv clipped to the table's range (30-90 deg).
+
+    Parameters
+    ----------
+    alpha_wv_deg : float
+        Vehicle-wind angle alpha_wv [deg] (`vehicle_wind_angle`).
+    vehicle_length : float
+        Vehicle length L_v [m]; each segment is L_v / 3 long.
+    table : dict, optional
+        Coefficient table (`influence_table`, the packaged thesis table, by default).
+
+    Returns
+    -------
+    r : numpy.ndarray
+        R_ij [-], shape (3, n_segments), rows drag, lift, moment, columns j ascending.
+    segment_length : float
+        Length of one segment, L_v / 3 [m].
+    j_min : int
+        Number of the first segment (-10) [-].
+
+    References
+    ----------
+    Thesis 6.4.1, equations 6.17 to 6.21, Tables 6.1 to 6.3.
+    """
     tab = table or influence_table()
     lo, hi = tab.get("yaw_range", [30.0, 90.0])
     a = min(max(float(alpha_wv_deg), lo), hi)
@@ -46,6 +101,10 @@ def segment_factors(alpha_wv_deg: float, vehicle_length: float, table: dict | No
 def influence_factors(x_nodes, x_vehicle: float, alpha_wv_deg: float, vehicle_length: float,
                       direction: float = 1.0, table: dict | None = None) -> dict[str, np.ndarray]:
     """R_D, R_L, R_M at deck positions ``x_nodes`` [m] for a vehicle centred at ``x_vehicle`` [m].
+
+    A position belongs to segment j = round(direction (x - x_vehicle) / (L_v / 3)), segment 0
+    centred on the vehicle; R is that segment's factor (`segment_factors`) for
+    -10 <= j <= 10 and 1 outside.
 
     Parameters
     ----------
@@ -64,7 +123,13 @@ def influence_factors(x_nodes, x_vehicle: float, alpha_wv_deg: float, vehicle_le
 
     Returns
     -------
-    dict with keys 'drag', 'lift', 'moment' : ndarray like ``x_nodes`` [-]
+    dict of str to numpy.ndarray
+        Keys 'drag', 'lift', 'moment': the influence factors R_i at ``x_nodes`` [-], same
+        shape as ``x_nodes``.
+
+    References
+    ----------
+    Thesis 6.4.1, equations 6.17 and 6.21, Tables 6.1 to 6.3.
     """
     r_seg, seg, j_min = segment_factors(alpha_wv_deg, vehicle_length, table)
     x = np.asarray(x_nodes, dtype=float)

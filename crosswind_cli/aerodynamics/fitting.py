@@ -1,7 +1,7 @@
 """Fitting a user's tabulated CFD or wind-tunnel coefficients (``cw aero fit``): the cubic in
-yaw of thesis 4.43 (a coefficient set) or the Gaussian multi-peak shielding ratios of 8.5 to
-8.8 (a tower shielding set). The fitted file plugs straight into a config
-(``aerodynamics.vehicle: FILE`` or ``towers.shielding: FILE``).
+yaw of thesis 4.3.3, equation 4.43 (a coefficient set) or the Gaussian multi-peak shielding
+ratios of thesis 8.4.2, equations 8.5 to 8.8 (a tower shielding set). The fitted file plugs
+straight into a config (``aerodynamics.vehicle: FILE`` or ``towers.shielding: FILE``).
 
 Table formats (CSV with a header; docs/presets.md):
 
@@ -32,7 +32,21 @@ class TableError(ValueError):
 
 @dataclass
 class FitResult:
-    """The fitted document, a residual report per component, and the data for a plot."""
+    """The fitted document, a residual report per component, and the data for a plot.
+
+    Attributes
+    ----------
+    document : dict
+        The fitted set, ready to be written as YAML: a coefficient set (``yaw_unit`` deg,
+        ``yaw_range`` [deg], ``coefficients``) or a shielding set (``position_range`` [m],
+        ``yaw_range`` [deg], ``ratios``).
+    residuals : list of (str, float, float)
+        Per component: its name, the r.m.s. and the largest absolute residual (data - fit),
+        in the unit of the data [-].
+    curves : list of dict
+        Per component, for `plot_fit`: ``x``, ``data``, ``fit`` (and ``fit_x`` when the fit
+        is drawn on a finer grid), ``label`` and ``xlabel``.
+    """
 
     document: dict[str, Any]
     residuals: list[tuple[str, float, float]]  # (component, r.m.s., max |residual|)
@@ -40,7 +54,24 @@ class FitResult:
 
 
 def read_table(path: Path) -> dict[str, np.ndarray]:
-    """Columns of a CSV table as float arrays (comment lines '#' skipped)."""
+    """Columns of a CSV table as float arrays (comment lines '#' skipped).
+
+    Parameters
+    ----------
+    path : pathlib.Path
+        CSV file with a header line; every other non-comment line is a row of numbers.
+
+    Returns
+    -------
+    dict of str to numpy.ndarray
+        One float array per column, keyed by the stripped header name [unit of the column].
+
+    Raises
+    ------
+    TableError
+        If the file cannot be read, has no data row, a row has the wrong number of fields,
+        or a field is not a number.
+    """
     try:
         text = path.read_text(encoding="utf-8")
     except (OSError, UnicodeDecodeError) as exc:
@@ -74,7 +105,34 @@ def _names(path: Path, cols: dict[str, np.ndarray], required: str) -> list[str]:
 
 
 def fit_cubic_table(path: Path) -> FitResult:
-    """A coefficient set (4.43) from a table of coefficients against yaw."""
+    """A coefficient set (4.43) from a table of coefficients against yaw.
+
+    Each of C_S, C_L, C_P, C_Y, C_R is fitted by least squares with the cubic
+    c0 + c1 alpha + c2 alpha^2 + c3 alpha^3 in the yaw angle alpha_w in degrees
+    (`~crosswind_cli.aerodynamics.tower_shielding.fit_cubic`); the set's ``yaw_range`` is the
+    table's yaw range.
+
+    Parameters
+    ----------
+    path : pathlib.Path
+        CSV table with a ``yaw`` column [deg] and all of the columns ``S, L, P, Y, R`` [-].
+
+    Returns
+    -------
+    FitResult
+        The coefficient set (``yaw_unit`` deg, constants [-/deg^k]), the residuals [-] and
+        the curves against yaw.
+
+    Raises
+    ------
+    TableError
+        If the table cannot be read, lacks a column, has an unknown column, or has fewer
+        than 4 different yaw angles.
+
+    References
+    ----------
+    Thesis 4.3.3, equation 4.43.
+    """
     cols = read_table(path)
     names = _names(path, cols, "yaw")
     missing = [n for n in NAMES if n not in names]
@@ -103,7 +161,42 @@ def fit_cubic_table(path: Path) -> FitResult:
 
 
 def fit_gaussian_table(path: Path, n_peaks: int = 3, ratios: bool = False) -> FitResult:
-    """A tower shielding set (8.5-8.8) from a table of the passage's coefficients."""
+    """A tower shielding set (8.5-8.8) from a table of the passage's coefficients.
+
+    At each yaw, the coefficients C_it(z) are divided by the mean of their two end values,
+    the far-field C_i (8.5, 8.6), unless ``ratios``; with two or more yaws SR_i0(z) and
+    SR_i1(z) follow by least squares in the yaw at every z (8.7), with one yaw SR_i1 = 0.
+    Each is then fitted with a Gaussian multi-peak function of z (8.8,
+    `~crosswind_cli.aerodynamics.tower_shielding.fit_gaussian_multipeak`), SR_i0 with its
+    offset fixed at 1 and SR_i1 with its offset fixed at 0.
+
+    Parameters
+    ----------
+    path : pathlib.Path
+        CSV table with columns ``z`` [m, the head past the tower's downstream boundary],
+        ``yaw`` [deg] and some of ``S, L, P, Y, R`` [-]; every yaw with the same z values.
+    n_peaks : int
+        Number of Gaussian peaks of each component [-], 0 to 6.
+    ratios : bool
+        The columns are shielding ratios SR_i already [-], not coefficients.
+
+    Returns
+    -------
+    FitResult
+        The shielding set (``position_range`` [m] and ``yaw_range`` [deg] of the table; peak
+        areas A [m] (SR_i1: [m/deg]), centres zc [m] and widths w [m]), the residuals of SR_i0
+        [-] and SR_i1 [1/deg], and the curves against z.
+
+    Raises
+    ------
+    TableError
+        If the table cannot be read, lacks the ``z`` or ``yaw`` column, its yaws have
+        different z values, a column's end values average to zero, or a Gaussian fit fails.
+
+    References
+    ----------
+    Thesis 8.4.2, equations 8.5 to 8.8.
+    """
     cols = read_table(path)
     names = _names(path, cols, "z")
     if "yaw" not in cols:
@@ -163,7 +256,17 @@ def fit_gaussian_table(path: Path, n_peaks: int = 3, ratios: bool = False) -> Fi
 
 
 def plot_fit(result: FitResult, path: Path, title: str) -> None:
-    """Fit against data, one panel per component (needs matplotlib)."""
+    """Fit against data, one panel per component (needs matplotlib).
+
+    Parameters
+    ----------
+    result : FitResult
+        The fit (`fit_cubic_table` or `fit_gaussian_table`); its ``curves`` are drawn.
+    path : pathlib.Path
+        PNG file to write; written to a temporary file first and then moved into place.
+    title : str
+        Title of the figure.
+    """
     import matplotlib
 
     matplotlib.use("Agg")

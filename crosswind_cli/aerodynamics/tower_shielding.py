@@ -16,7 +16,6 @@ from __future__ import annotations
 import functools
 import math
 from importlib import resources
-from pathlib import Path
 from typing import Any
 
 import numpy as np
@@ -38,7 +37,29 @@ _FOUR_LN2 = 4.0 * math.log(2.0)
 
 
 def gaussian_multipeak(z, offset: float, peaks) -> np.ndarray:
-    """SR_ik(z) of equation 8.8 for peaks (A, zc, w) [-]."""
+    """SR_ik(z) of equation 8.8 for peaks (A, zc, w) [-].
+
+    SR_ik(z) = SR_ik^0 + sum_i A_i / (w_i sqrt(pi / (4 ln 2))) exp(-4 ln 2 (z - zc_i)^2 / w_i^2),
+    each peak a Gaussian of area A_i, centre zc_i and full width at half maximum w_i.
+
+    Parameters
+    ----------
+    z : array_like
+        Position z_vt of the vehicle's head past the tower's downstream boundary [m].
+    offset : float
+        Offset SR_ik^0 [-] (SR_i1: [1/deg]).
+    peaks : iterable of (float, float, float)
+        Peaks (A [m], zc [m], w [m]) (SR_i1: A [m/deg]).
+
+    Returns
+    -------
+    numpy.ndarray
+        SR_ik(z) [-] (SR_i1: [1/deg]), same shape as ``z``.
+
+    References
+    ----------
+    Thesis 8.4.2, equation 8.8.
+    """
     z = np.asarray(z, dtype=float)
     out = np.full_like(z, float(offset))
     for A, zc, w in peaks:
@@ -48,7 +69,28 @@ def gaussian_multipeak(z, offset: float, peaks) -> np.ndarray:
 
 def shielding_ratios(shielding, alpha_deg, z) -> dict[str, np.ndarray]:
     """SR_i(alpha, z) of a :class:`~crosswind_cli.config.towers.ShieldingSet` for every
-    coefficient (1 where the set has none, or outside its position range)."""
+    coefficient (1 where the set has none, or outside its position range).
+
+    SR_i = SR_i0(z) + SR_i1(z) alpha_w (8.7), with alpha_w clamped to the set's yaw range.
+
+    Parameters
+    ----------
+    shielding : ShieldingSet
+        The set.
+    alpha_deg : float
+        Relative yaw angle alpha_w [deg].
+    z : array_like
+        Position z_vt of the vehicle's head past the tower's downstream boundary [m].
+
+    Returns
+    -------
+    dict of str to numpy.ndarray
+        SR_i [-] for each of ``NAMES`` (S, L, P, Y, R), same shape as ``z``.
+
+    References
+    ----------
+    Thesis 8.4.2, equations 8.5, 8.7 and 8.8.
+    """
     z = np.asarray(z, dtype=float)
     a = float(np.clip(alpha_deg, *shielding.yaw_range))
     inside = (z >= shielding.position_range[0]) & (z <= shielding.position_range[1])
@@ -70,7 +112,19 @@ def shielding_ratios(shielding, alpha_deg, z) -> dict[str, np.ndarray]:
 
 @functools.lru_cache(maxsize=1)
 def tower_cfd_table() -> dict:
-    """The packaged Table 7.5 and the tower's geometry (``data/aero/tower_cfd.yaml``)."""
+    """The packaged Table 7.5 and the tower's geometry (``data/aero/tower_cfd.yaml``), read once.
+
+    Returns
+    -------
+    dict
+        ``vehicle_length`` L_V [m], ``tower_width`` B_T [m], ``cfd_range`` (the CFD's z_vt
+        range) [m], ``positions`` (Z_V = 0, L_V, 2 L_V) [m], and under ``yaw30`` and
+        ``yaw60`` the moving vehicle's coefficients at those positions [-].
+
+    References
+    ----------
+    Thesis 7.4.4, Table 7.5; 7.2 (the geometry).
+    """
     text = (resources.files("crosswind_cli") / "data" / "aero" / "tower_cfd.yaml").read_text(encoding="utf-8")
     return yaml.safe_load(text)
 
@@ -96,13 +150,26 @@ def reconstruct_thesis_shielding() -> dict[str, Any]:
     (the vehicle behind the tower) of width L_V, a downstream peak centred at 1.5 L_V (the
     vehicle leaving, where both post-tower positions show raised values) of a width fitted
     per coefficient between 2 L_V and 4 L_V (narrower, the fit would invent a peak between
-    the two post-tower points that the data do not show), and an upstream peak centred at -(B_T + L_V / 2) of width L_V and
-    :data:`LEFT_PEAK_RATIO` times the downstream amplitude. The amplitudes (two per yaw)
-    and the downstream width (shared by the yaws) are fitted by least squares to the six
-    printed values; SR_i0 and SR_i1 then follow exactly (two yaws) and are Gaussian
-    multi-peak with the same centres and widths. The pitching moment is left unshielded
-    (SR_P = 1): its far-field coefficient changes sign near 55 deg, so a ratio is
+    the two post-tower points that the data do not show), and an upstream peak centred at
+    -(B_T + L_V / 2) of width L_V and :data:`LEFT_PEAK_RATIO` times the downstream amplitude.
+    The amplitudes (two per yaw) and the downstream width (shared by the yaws) are fitted by
+    least squares to the six printed values; SR_i0 and SR_i1 then follow exactly (two yaws)
+    and are Gaussian multi-peak with the same centres and widths. The pitching moment is left
+    unshielded (SR_P = 1): its far-field coefficient changes sign near 55 deg, so a ratio is
     meaningless there. The drag is not used by the vehicle model (constant forward speed).
+
+    Returns
+    -------
+    dict
+        The shielding set as a document: ``name``, ``source``, ``position_range`` [m],
+        ``yaw_range`` [deg], ``ratios`` (per coefficient, ``sr0`` and ``sr1`` with their
+        ``offset`` and ``peaks`` (A, zc, w) [m]; SR_i1 per degree) and, under
+        ``reconstruction``, the ratios of the data and of the fit at the printed positions
+        per yaw [-].
+
+    References
+    ----------
+    Thesis 8.4.2, equations 8.5 to 8.8; Table 7.5 and Figure 7.16 (7.4.4); Table 6.4 (6.5).
     """
     from scipy.optimize import minimize_scalar
 
@@ -165,28 +232,21 @@ def reconstruct_thesis_shielding() -> dict[str, Any]:
     }
 
 
-def load_shielding_source(ref: str, base_dir=None) -> dict[str, Any]:
-    """A shielding set from the preset 'thesis_tower' or a YAML file, as a dict."""
-    if ref == "thesis_tower":
-        data = dict(reconstruct_thesis_shielding())
-        data.pop("reconstruction")
-        return data
-    if not (ref.endswith((".yaml", ".yml")) or "/" in ref):
-        raise ValueError(f"unknown shielding preset {ref!r}; presets: thesis_tower, or give a YAML file path")
-    path = Path(ref).expanduser()
-    if not path.is_absolute() and base_dir is not None:
-        path = Path(base_dir) / path
-    if not path.is_file():
-        raise ValueError(f"file not found: {path}")
-    try:
-        data = yaml.safe_load(path.read_text(encoding="utf-8"))
-    except (OSError, UnicodeDecodeError, yaml.YAMLError) as exc:
-        raise ValueError(f"cannot read {path}: {exc}") from None
-    if not isinstance(data, dict) or "ratios" not in data:
-        raise ValueError(f"{path}: a shielding file needs a 'ratios' mapping (docs/presets.md)")
-    data.pop("reconstruction", None)
-    data.pop("fit", None)
-    return data
+def thesis_preset_yaml() -> str:
+    """The text of the shipped preset ``data/shielding/thesis_tower.yaml`` (its header
+    comment, then the set of :func:`reconstruct_thesis_shielding` without the residuals):
+    what regenerates the file if the reconstruction changes.
+
+    Returns
+    -------
+    str
+        The YAML text.
+    """
+    data = dict(reconstruct_thesis_shielding())
+    data.pop("reconstruction")
+    shipped = (resources.files("crosswind_cli") / "data" / "shielding" / "thesis_tower.yaml").read_text(encoding="utf-8")
+    header = "".join(line for line in shipped.splitlines(keepends=True) if line.startswith("#"))
+    return header + yaml.safe_dump(data, sort_keys=False, default_flow_style=None, width=100)
 
 
 # --------------------------------------------------------------------------------------
@@ -195,7 +255,37 @@ def load_shielding_source(ref: str, base_dir=None) -> dict[str, Any]:
 
 
 def pack_towers(positions, width: float, head_offset: float, shielding, varying: bool) -> np.ndarray:
-    """The tower block of the kernel's parameter array (layout.P_TOWERS, TOWER_BLOCK long)."""
+    """The tower block of the kernel's parameter array (layout.P_TOWERS, TOWER_BLOCK long).
+
+    Parameters
+    ----------
+    positions : sequence of float or None
+        Tower centres along the road X [m]; at most ``MAX_TOWERS``.
+    width : float
+        Tower width along the road B_T [m].
+    head_offset : float
+        Distance from the vehicle's cg to its head [m].
+    shielding : ShieldingSet
+        The shielding ratios; a coefficient without one packs SR = 1.
+    varying : bool
+        Apply the ratios (false: SR = 1, the towers stay as positions only).
+
+    Returns
+    -------
+    numpy.ndarray
+        The block, shape (TOWER_BLOCK,): count, width, head offset, position and yaw ranges,
+        on/off flag, tower positions, then per coefficient and k = 0, 1 the offset, the peak
+        count and the (A, zc, w) of SR_ik.
+
+    Raises
+    ------
+    ValueError
+        For more than ``MAX_TOWERS`` towers.
+
+    References
+    ----------
+    Thesis 8.4.2, equations 8.7 and 8.8.
+    """
     block = np.zeros(TOWER_BLOCK)
     positions = list(positions or [])
     if len(positions) > MAX_TOWERS:
@@ -243,7 +333,32 @@ def _ratio(p, t0, i, z, a):
 def tower_shielding(p, t0, X, alpha_deg):
     """(z_vt, SR_S, SR_L, SR_P, SR_Y, SR_R) for the cg at road position X and the relative
     yaw alpha_deg, from the tower block at p[t0:]; z_vt [m] of the nearest tower (NaN
-    without towers). SR = 1 outside the data's range or when switched off."""
+    without towers). SR = 1 outside the data's range or when switched off.
+
+    z_vt = X + head offset - (tower centre + B_T / 2), the head's distance past the
+    downstream boundary of the tower whose centre is nearest the cg; SR_i = SR_i0(z_vt) +
+    SR_i1(z_vt) alpha_w (8.7, 8.8) with alpha_w clamped to the block's yaw range.
+
+    Parameters
+    ----------
+    p : numpy.ndarray
+        The kernel's parameter array.
+    t0 : int
+        Index of the tower block in ``p`` (layout.P_TOWERS).
+    X : float
+        Road position of the vehicle's cg [m].
+    alpha_deg : float
+        Relative yaw angle alpha_w [deg].
+
+    Returns
+    -------
+    tuple of float
+        z_vt [m] and SR_S, SR_L, SR_P, SR_Y, SR_R [-].
+
+    References
+    ----------
+    Thesis 8.4.1 (z_vt, equation 8.4) and 8.4.2, equations 8.5, 8.7 and 8.8.
+    """
     n = int(p[t0 + T_COUNT])
     if n == 0:
         return math.nan, 1.0, 1.0, 1.0, 1.0, 1.0
@@ -266,7 +381,31 @@ def tower_shielding(p, t0, X, alpha_deg):
 
 def fit_cubic(yaw, values) -> tuple[np.ndarray, np.ndarray]:
     """Least-squares cubic c0 + c1 a + c2 a^2 + c3 a^3 (4.43) through (yaw, value); returns the
-    constants and the residuals (value - fit)."""
+    constants and the residuals (value - fit).
+
+    Parameters
+    ----------
+    yaw : array_like
+        Yaw angles alpha_w [deg, or any unit: the constants follow it].
+    values : array_like
+        Coefficient at each yaw [-].
+
+    Returns
+    -------
+    c : numpy.ndarray
+        Constants c0..c3, lowest power first [-/yaw unit^k].
+    residuals : numpy.ndarray
+        value - fit at each yaw [-].
+
+    Raises
+    ------
+    ValueError
+        For fewer than 4 points.
+
+    References
+    ----------
+    Thesis 4.3.3, equation 4.43.
+    """
     yaw = np.asarray(yaw, dtype=float)
     values = np.asarray(values, dtype=float)
     if len(yaw) < 4:
@@ -279,7 +418,37 @@ def fit_gaussian_multipeak(z, values, n_peaks: int, offset: float | None = None)
     """Least-squares Gaussian multi-peak function (8.8) with ``n_peaks`` peaks through (z,
     value), scipy's curve_fit from peaks picked on the data; ``offset`` fixes the offset.
 
-    Returns (offset, peaks [(A, zc, w)], residuals).
+    Parameters
+    ----------
+    z : array_like
+        Positions z_vt [m].
+    values : array_like
+        Shielding ratio at each position [-] (SR_i1: [1/deg]).
+    n_peaks : int
+        Number of peaks [-], 0 to ``MAX_PEAKS``.
+    offset : float, optional
+        Fixed offset SR_ik^0 [unit of ``values``]; fitted when None.
+
+    Returns
+    -------
+    offset : float
+        SR_ik^0 [unit of ``values``].
+    peaks : list of (float, float, float)
+        (A, zc, w) of each peak: area [m x unit of ``values``], centre [m], full width at
+        half maximum [m].
+    residuals : numpy.ndarray
+        value - fit at each position [unit of ``values``].
+
+    Raises
+    ------
+    ValueError
+        If ``n_peaks`` is out of range or there are fewer points than parameters.
+    RuntimeError
+        If curve_fit does not converge.
+
+    References
+    ----------
+    Thesis 8.4.2, equation 8.8.
     """
     from scipy.optimize import curve_fit
     from scipy.signal import find_peaks

@@ -27,7 +27,36 @@ from ..config.models import ComfortConfig
 
 @dataclass(frozen=True, eq=False)
 class ComfortResult:
-    """Ride comfort of one run (units per field)."""
+    """Ride comfort of one run (units per field).
+
+    Attributes
+    ----------
+    a_wy, a_wz : float
+        Frequency-weighted r.m.s. seat accelerations, lateral (Wd) and vertical (Wk) [m/s^2].
+    a_v : float
+        Vibration total value (4.55) [m/s^2].
+    category : str
+        Comfort reaction of ISO 2631-1:1997 Annex C.2.3 (thesis Table 2.1), or
+        "not evaluated: <status>".
+    window_time : (float, float)
+        First and last sample time of the evaluation window [s].
+    window_distance : (float, float)
+        Start and end of the evaluation window, distance driven [m].
+    band_centres : numpy.ndarray
+        Nominal one-third-octave band centres [Hz].
+    band_rms_y, band_rms_z : numpy.ndarray
+        Band r.m.s. of the lateral and vertical seat accelerations [m/s^2].
+    spectrum_f : numpy.ndarray
+        Frequencies of the amplitude spectra, up to 20 Hz [Hz].
+    spectrum_ay, spectrum_az : numpy.ndarray
+        Amplitude spectra of the lateral and vertical seat accelerations [m/s^2].
+    spectrum_steer : numpy.ndarray
+        Amplitude spectrum of the front road-wheel steer angle [rad].
+
+    References
+    ----------
+    Thesis 4.6.2 and 4.7.3; ISO 2631-1:1997.
+    """
 
     a_wy: float  # [m/s^2]
     a_wz: float  # [m/s^2]
@@ -44,6 +73,13 @@ class ComfortResult:
     spectrum_steer: np.ndarray  # [rad]
 
     def metrics(self) -> dict[str, float | str]:
+        """The scalar results a point records.
+
+        Returns
+        -------
+        dict
+            a_wy, a_wz, a_v [m/s^2] and comfort_category [-] (units as ``COMFORT_UNITS``).
+        """
         return {"a_wy": self.a_wy, "a_wz": self.a_wz, "a_v": self.a_v, "comfort_category": self.category}
 
 
@@ -65,6 +101,25 @@ def assess_comfort(t, distance, seat_ay, seat_az, steer, cfg: ComfortConfig) -> 
         Front road-wheel steer angle [rad].
     cfg : ComfortConfig
         Window, k factors and method.
+
+    Returns
+    -------
+    ComfortResult
+        a_wy (Wd) and a_wz (Wk) [m/s^2], by the weighting's transfer function or by
+        one-third-octave bands (``cfg.method``), a_v = sqrt(k_y^2 a_wy^2 + k_z^2 a_wz^2)
+        [m/s^2] and its comfort category, the band r.m.s. values [m/s^2] and the amplitude
+        spectra up to 20 Hz of the seat accelerations [m/s^2] and of the steer angle [rad].
+
+    Raises
+    ------
+    ValueError
+        If the window holds fewer than 16 samples, or the signals are not fit for
+        ISO 2631-1 weighting (see `crosswind_cli.comfort`).
+
+    References
+    ----------
+    Thesis 4.6.2, equation 4.55; 2.5.2; 4.7.3 (the window and the spectra); ISO 2631-1:1997
+    (weightings Wk, Wd and Annex C.2.3).
     """
     end = cfg.end_distance if cfg.end_distance is not None else float(distance[-1])
     sel = (distance >= cfg.start_distance) & (distance <= end + 1e-9)
@@ -106,7 +161,18 @@ def assess_comfort(t, distance, seat_ay, seat_az, steer, cfg: ComfortConfig) -> 
 
 def comfort_not_evaluated(status: str) -> ComfortResult:
     """The comfort of a run that did not keep its lane to the end, or failed: not a ride
-    comfort at all (NaN values; the category says why)."""
+    comfort at all (NaN values; the category says why).
+
+    Parameters
+    ----------
+    status : str
+        How the run ended (``assessment.safety.RUN_STATUSES``).
+
+    Returns
+    -------
+    ComfortResult
+        NaN accelerations, empty bands and spectra, category "not evaluated: <status>".
+    """
     nan = float("nan")
     empty = np.zeros(0)
     return ComfortResult(

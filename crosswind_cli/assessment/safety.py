@@ -24,18 +24,18 @@ import numpy as np
 
 from ..config.models import Thresholds
 
-CRITERIA = ("overturning", "axle_overturning", "wheel_unloading", "course_deviation", "rotation")
-"""Accident criteria, in the order results list them."""
-
 
 def _ratio(num: np.ndarray, den: np.ndarray) -> np.ndarray:
     """num/den; where den is zero (all wheels of the group off the road) the last defined
-    value's sign with magnitude 1 holds (an airborne axle is as unloaded as it can be)."""
-    out = np.empty_like(num, dtype=float)
+    value's sign with magnitude 1 holds (an airborne axle is as unloaded as it can be); before
+    the first defined value, that value's sign (+1 when none is defined)."""
+    out = np.zeros_like(num, dtype=float)
     ok = den > 0
     out[ok] = num[ok] / den[ok]
     if not ok.all():
-        idx = np.where(ok, np.arange(len(num)), 0)
+        defined = np.flatnonzero(ok)
+        first = int(defined[0]) if defined.size else 0
+        idx = np.where(ok, np.arange(len(num)), first)
         np.maximum.accumulate(idx, out=idx)
         filled = np.sign(out[idx])
         filled[filled == 0] = 1.0
@@ -44,7 +44,29 @@ def _ratio(num: np.ndarray, den: np.ndarray) -> np.ndarray:
 
 
 def load_transfer_ratios(wheel_fz: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
-    """LTR_f, LTR_r and LTR_v from the normal forces (n, 4) of W1..W4 (4.53, 4.54) [-]."""
+    """LTR_f, LTR_r and LTR_v from the normal forces (n, 4) of W1..W4 (4.53, 4.54) [-].
+
+    LTR_f = (F3 - F1) / (F3 + F1), LTR_r = (F4 - F2) / (F4 + F2) and
+    LTR_v = (F3 + F4 - F1 - F2) / (F1 + F2 + F3 + F4), positive when the load moves to the
+    left wheels W3, W4. Where a denominator is zero (the wheels of the group off the road)
+    the ratio holds magnitude 1 with the sign of its last defined value.
+
+    Parameters
+    ----------
+    wheel_fz : numpy.ndarray
+        Tyre normal forces of W1 (front-right), W2 (rear-right), W3 (front-left) and W4
+        (rear-left) [N], shape (n, 4).
+
+    Returns
+    -------
+    ltr_f, ltr_r, ltr_v : numpy.ndarray
+        Load transfer ratios of the front axle, the rear axle and the whole vehicle [-],
+        shape (n,).
+
+    References
+    ----------
+    Thesis 4.6.1, equations 4.53a, 4.53b and 4.54 (LTR after Cheli et al. 2006).
+    """
     f1, f2, f3, f4 = (wheel_fz[:, i] for i in range(4))
     ltr_f = _ratio(f3 - f1, f3 + f1)
     ltr_r = _ratio(f4 - f2, f4 + f2)
@@ -70,7 +92,43 @@ ASSESSED_STATUSES = ("ok", "rolled_over", "left_lane")
 
 @dataclass(frozen=True)
 class SafetyMetrics:
-    """Safety metrics of one run within its assessment window (units per field)."""
+    """Safety metrics of one run within its assessment window (units per field).
+
+    Attributes
+    ----------
+    max_abs_ltr_v, max_abs_ltr_f, max_abs_ltr_r : float
+        Largest |LTR_v|, |LTR_f|, |LTR_r| in the window [-].
+    max_lateral : float
+        Largest course deviation, measured from ``assessment.deviation_reference`` [m].
+    max_abs_yaw : float
+        Largest |yaw| [rad].
+    min_wheel_fz : float
+        Smallest tyre normal force of any wheel [N].
+    overturning, axle_overturning, wheel_unloading, course_deviation, rotation : bool
+        The verdicts: |LTR_v| > ltr, |LTR_f| or |LTR_r| > ltr, a wheel's force <= wheel_load,
+        deviation > lateral_deviation, |yaw| > yaw (``Thresholds``).
+    time_overturning, time_axle_overturning, time_wheel_unloading, time_course_deviation, time_rotation : float
+        First time each criterion is exceeded [s], NaN if never.
+    max_wind_in_window : float
+        Largest |lateral wind| at the vehicle in the window [m/s].
+    accident_wind_speed : float
+        The same up to the first overturning or course deviation [m/s], NaN without one.
+    max_lane_offset : float
+        Largest |offset of the cg from its lane centre| in the window [m].
+    lane_offset_at_entry : float
+        The cg's offset from its lane centre on entering the window [m].
+    status : str
+        How the run ended (``RUN_STATUSES``).
+    end_time : float
+        Time of the run's last state [s].
+    time_lost : float
+        When the cg left its lane or the vehicle rolled over [s], NaN if never.
+
+    References
+    ----------
+    Thesis 4.6.1 and 2.5.1 (criteria after Baker 1986 and Cheli et al. 2006); 8.5 (the
+    accident wind speed near a tower).
+    """
 
     max_abs_ltr_v: float  # [-]
     max_abs_ltr_f: float  # [-]
@@ -97,9 +155,28 @@ class SafetyMetrics:
     time_lost: float = math.nan  # [s] when the cg left its lane (or the vehicle rolled over), NaN if never
 
     def as_dict(self) -> dict[str, float | bool | str]:
+        """The metrics as a dict.
+
+        Returns
+        -------
+        dict
+            Field name to value (units as ``METRIC_UNITS``).
+        """
         return asdict(self)
 
     def failed(self, criterion: str) -> bool:
+        """Whether the run fails a criterion.
+
+        Parameters
+        ----------
+        criterion : str
+            One of ``CRITERIA`` (e.g. "overturning").
+
+        Returns
+        -------
+        bool
+            The verdict.
+        """
         return bool(getattr(self, criterion))
 
     @property
@@ -142,7 +219,26 @@ def _first_time(t: np.ndarray, flags: np.ndarray) -> float:
 
 def window_reference(values: np.ndarray, sel: np.ndarray) -> np.ndarray:
     """For every sample, ``values`` at the first sample of the window segment it lies in
-    (each contiguous run of ``sel`` is one segment, e.g. one tower's window)."""
+    (each contiguous run of ``sel`` is one segment, e.g. one tower's window).
+
+    Parameters
+    ----------
+    values : numpy.ndarray
+        Samples [any unit], shape (n,).
+    sel : array_like of bool
+        The samples in the window, shape (n,).
+
+    Returns
+    -------
+    numpy.ndarray
+        Shape (n,), in the unit of ``values``; samples before the first segment get
+        ``values[0]``.
+
+    References
+    ----------
+    Thesis 4.6.1 (the deviation a gust causes, after Baker 1986) and 8.5 (one window per
+    tower).
+    """
     sel = np.asarray(sel, dtype=bool)
     starts = sel & ~np.concatenate(([False], sel[:-1]))
     idx = np.where(starts, np.arange(sel.size), 0)
@@ -151,7 +247,21 @@ def window_reference(values: np.ndarray, sel: np.ndarray) -> np.ndarray:
 
 
 def not_assessed(status: str, end_time: float, time_lost: float = math.nan) -> SafetyMetrics:
-    """The metrics of a run whose verdicts do not count: NaN values, no accident flagged."""
+    """The metrics of a run whose verdicts do not count: NaN values, no accident flagged.
+
+    Parameters
+    ----------
+    status : str
+        How the run ended (``RUN_STATUSES``), e.g. "lost_before_window".
+    end_time : float
+        Time of the run's last state [s].
+    time_lost : float
+        When the vehicle was lost [s], NaN if never.
+
+    Returns
+    -------
+    SafetyMetrics
+    """
     nan = math.nan
     return SafetyMetrics(
         max_abs_ltr_v=nan, max_abs_ltr_f=nan, max_abs_ltr_r=nan, max_lateral=nan, max_abs_yaw=nan,
@@ -199,6 +309,23 @@ def assess_safety(
         What the course deviation is measured from: the cg's lateral position on entering
         the window (each contiguous part of ``mask`` its own entry), i.e. the deviation the
         gust or the tower causes (Baker 1986), or the lane centre.
+
+    Returns
+    -------
+    SafetyMetrics
+        The maxima [-, m, rad], the smallest wheel force [N], the verdicts, the first time of
+        each [s] and, with ``wind``, the largest and the accident wind speeds [m/s]; status
+        "ok" (the caller sets how the run ended).
+
+    Raises
+    ------
+    ValueError
+        If the window (or ``mask``) holds no time step, or ``reference`` is unknown.
+
+    References
+    ----------
+    Thesis 4.6.1, equations 4.53 and 4.54, and 2.5.1 (criteria after Baker 1986 and Cheli
+    et al. 2006); 8.5 (the window around a tower and the critical wind speed).
     """
     if mask is not None:
         sel = np.asarray(mask, dtype=bool)

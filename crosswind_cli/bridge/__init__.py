@@ -1,4 +1,4 @@
-"""The long-span bridge (thesis 2.3.1, 6.3, 6.4): time integration by Newmark-beta, Rayleigh
+"""The long-span bridge (thesis 2.3.1, 6.3, 6.4, 6.7): time integration by Newmark-beta, Rayleigh
 damping, and the finite-element core (beam and bar elements, assembly with supports and rigid
 links, eigen-solution). The cable-stayed bridge generator builds on the FE core."""
 

@@ -1,4 +1,4 @@
-"""Finite-element model of the bridge: container, assembly, constraints, eigen-solution.
+"""Finite-element model of the bridge (thesis 6.3): container, assembly, constraints, eigen-solution.
 
 Thesis 6.3: spatial beams (6 DOFs per node) for deck, towers and piers, bars (3 DOFs per
 node) for the stay cables, lumped or consistent mass, assembled in the global system into
@@ -9,8 +9,8 @@ rigid-link slave (a cable anchor linked to the deck's shear-centre node, for ins
 
 Constraints are applied exactly by a transformation ``u_full = T q`` (the transformation
 method of multipoint constraints, Cook, Malkus, Plesha and Witt 2002, *Concepts and
-Applications of Finite Element Analysis*, 4th ed., ch. 9): supported DOFs are dropped, and a rigid-link slave follows its
-master's rigid-body motion ``u_s = u_m + theta_m x r_ms``, ``theta_s = theta_m``
+Applications of Finite Element Analysis*, 4th ed., ch. 9): supported DOFs are dropped, and a
+rigid-link slave follows its master's rigid-body motion ``u_s = u_m + theta_m x r_ms``, ``theta_s = theta_m``
 (``r_ms = x_s - x_m``), so the reduced matrices are ``K_r = T^T K T``, ``M_r = T^T M T`` and
 a load ``F`` on the full DOFs reduces to ``T^T F`` (a force on a slave arrives at its master
 as the same force plus its moment ``r_ms x F``). No penalty springs are used.
@@ -64,6 +64,10 @@ class BeamSection:
         Mass per length [kg/m], non-structural mass included.
     rho_J : float
         Polar mass moment of inertia per length about the element axis [kg m^2/m].
+
+    References
+    ----------
+    Thesis 6.3 (spatial beam elements of the deck, towers and piers).
     """
 
     E: float
@@ -78,8 +82,22 @@ class BeamSection:
 
 @dataclass(frozen=True)
 class BarSection:
-    """Bar (cable) section: modulus E [Pa] (e.g. the Ernst modulus), area A [m^2], mass per
-    length rho_A [kg/m]."""
+    """Bar (cable) section (SI).
+
+    Attributes
+    ----------
+    E : float
+        Modulus [Pa], e.g. the Ernst equivalent modulus of a stay
+        (:func:`~crosswind_cli.bridge.elements.ernst_modulus`).
+    A : float
+        Area [m^2].
+    rho_A : float
+        Mass per length [kg/m].
+
+    References
+    ----------
+    Thesis 6.3 (bar elements with three translational DOFs per node for the cables).
+    """
 
     E: float
     A: float
@@ -129,6 +147,10 @@ class FEModel:
     point_masses : list of (node, mass) or (node, mass, inertia)
         Mass [kg] on the node's translations; optional rotary inertia [kg m^2] about the
         global axes through the node, as (Jx, Jy, Jz) or a full 3 x 3 tensor.
+
+    References
+    ----------
+    Thesis 6.3 (spatial beams for deck, towers and piers; bars for the cables).
     """
 
     nodes: np.ndarray
@@ -162,14 +184,24 @@ class FEModel:
 
     @property
     def n_nodes(self) -> int:
+        """Number of nodes [-]."""
         return len(self.nodes)
 
     @property
     def n_dofs(self) -> int:
+        """Number of full (unconstrained) DOFs, six per node [-]."""
         return 6 * len(self.nodes)
 
     def validate(self) -> None:
-        """Raise ValueError on out-of-range indices, degenerate elements or bad sections."""
+        """Check the model's indices, elements and sections.
+
+        Raises
+        ------
+        ValueError
+            On a node index out of range, an element joining a node to itself, a section
+            index out of range, a support that is not a node and six booleans, or a point
+            mass on an unknown node.
+        """
         n = self.n_nodes
         for name, conn, sec, secs in (("beam", self.beams, self.beam_section, self.beam_sections),
                                       ("bar", self.bars, self.bar_section, self.bar_sections)):
@@ -197,6 +229,7 @@ class DofMap:
     Attributes
     ----------
     n_nodes : int
+        Number of nodes [-].
     T : scipy.sparse.csr_matrix (6 n_nodes, n_reduced)
         ``u_full = T @ q``; supported DOFs are zero rows, slave DOFs rows of the rigid-body
         map, independent free DOFs unit rows.
@@ -214,11 +247,29 @@ class DofMap:
 
     @property
     def n_reduced(self) -> int:
+        """Number of reduced (independent, free) DOFs [-]."""
         return len(self.free)
 
     def index(self, node: int, dof) -> int:
-        """Reduced index of DOF ``dof`` (0..5 or 'ux'..'rz') of ``node``; KeyError if it is
-        supported or belongs to a rigid-link slave."""
+        """Reduced index of one DOF of a node.
+
+        Parameters
+        ----------
+        node : int
+            Node index.
+        dof : int or str
+            DOF 0..5 or its name 'ux', 'uy', 'uz', 'rx', 'ry', 'rz'.
+
+        Returns
+        -------
+        int
+            Position of the DOF in the reduced vectors and matrices.
+
+        Raises
+        ------
+        KeyError
+            If the DOF is supported or belongs to a rigid-link slave.
+        """
         k = DOF_NAMES.index(dof) if isinstance(dof, str) else int(dof)
         g = 6 * int(node) + k
         pos = np.searchsorted(self.free, g)
@@ -227,15 +278,49 @@ class DofMap:
         raise KeyError(f"node {node} {DOF_NAMES[k]} is not an independent free DOF")
 
     def expand(self, q) -> np.ndarray:
-        """Full DOF vector(s) ``T @ q`` from reduced ones (q: (n_reduced,) or (n_reduced, m))."""
+        """Full DOF vector(s) ``T @ q`` from reduced ones.
+
+        Parameters
+        ----------
+        q : array_like, shape (n_reduced,) or (n_reduced, m)
+            Reduced displacements [m, rad] (or any quantity per DOF, e.g. mode shapes).
+
+        Returns
+        -------
+        ndarray, shape (6 n_nodes,) or (6 n_nodes, m)
+            Full DOF values, in the unit of ``q``; supported DOFs are zero.
+        """
         return self.T @ np.asarray(q)
 
     def reduce(self, f_full) -> np.ndarray:
-        """Reduced load ``T^T f`` from a full nodal load vector (6 n_nodes,) or (6 n_nodes, m)."""
+        """Reduced load ``T^T f`` from a full nodal load vector.
+
+        Parameters
+        ----------
+        f_full : array_like, shape (6 n_nodes,) or (6 n_nodes, m)
+            Nodal forces [N] and moments [N m] on the full DOFs.
+
+        Returns
+        -------
+        ndarray, shape (n_reduced,) or (n_reduced, m)
+            Loads on the reduced DOFs [N, N m]; a force on a slave arrives at its master with
+            its moment ``r_ms x F``.
+        """
         return self.T.T @ np.asarray(f_full)
 
     def nodal(self, q) -> np.ndarray:
-        """Full displacements (n_nodes, 6) (or (n_nodes, 6, m)) from reduced ones."""
+        """Full displacements per node from reduced ones.
+
+        Parameters
+        ----------
+        q : array_like, shape (n_reduced,) or (n_reduced, m)
+            Reduced displacements [m, rad].
+
+        Returns
+        -------
+        ndarray, shape (n_nodes, 6) or (n_nodes, 6, m)
+            ux, uy, uz [m] and rx, ry, rz [rad] of every node.
+        """
         u = self.expand(q)
         return u.reshape((self.n_nodes, 6) + u.shape[1:])
 
@@ -261,13 +346,26 @@ def assemble_global(model: FEModel, lumped: bool = False):
     Parameters
     ----------
     model : FEModel
+        Nodes [m], elements and sections (SI); validated first.
     lumped : bool
         Lumped (HRZ beams, half-and-half bars) instead of consistent mass.
 
     Returns
     -------
     K, M : scipy.sparse.csr_matrix (6 n_nodes, 6 n_nodes)
-        Stiffness [N/m, N, N m] and mass [kg, kg m, kg m^2].
+        Stiffness [N/m, N, N m] and mass [kg, kg m, kg m^2]; bars add the geometric
+        stiffness of ``model.bar_tension`` when given.
+
+    Raises
+    ------
+    ValueError
+        On an invalid model (:meth:`FEModel.validate`) or an element of zero length.
+
+    References
+    ----------
+    Thesis 6.3 (K_b and M_b of equation 6.11, consistent or lumped mass); element matrices
+    after Przemieniecki (1968) and McGuire, Gallagher and Ziemian (2000), see
+    :mod:`crosswind_cli.bridge.elements`.
     """
     model.validate()
     n = model.n_dofs
@@ -459,6 +557,12 @@ def assemble(model: FEModel, lumped: bool = False):
         If a reduced DOF has no stiffness, or a node's DOFs form a local mechanism (the
         message names the nodes and DOFs, and flags those without mass), or on inconsistent
         constraints (supported slave, slave of two links, cyclic links).
+
+    References
+    ----------
+    Thesis 6.3. Cook, R. D., Malkus, D. S., Plesha, M. E. and Witt, R. J. (2002). *Concepts
+    and Applications of Finite Element Analysis*, 4th ed., ch. 9 (multipoint constraints by
+    transformation).
     """
     K, M = assemble_global(model, lumped)
     T, free = _constraint_transformation(model)
@@ -532,12 +636,20 @@ def solve_modes(K, M, n_modes: int, sigma: float | None = None):
 
     Raises
     ------
+    ValueError
+        If ``n_modes`` is not in 1..n.
     RuntimeError
         If a residual ``||K phi - w^2 M phi|| / ||K phi||`` exceeds 1e-6. The residual
         cannot be evaluated more accurately than about ``eps ||K|| ||phi||``, so for modes
         with ``||K phi|| < 1e-8 ||K||_1 ||phi||`` (rigid-body modes, or modes many orders
         of magnitude softer than the stiffest DOFs, e.g. a fine mesh of a stiff tower) that
         floor replaces the denominator.
+
+    References
+    ----------
+    Thesis 6.3 and 6.8 (natural frequencies and mode shapes of the bridge, Figures 6.10 to
+    6.12); shift-invert Lanczos of ARPACK (Lehoucq, Sorensen and Yang 1998, *ARPACK Users'
+    Guide*, SIAM) with a Rayleigh-Ritz step.
     """
     n = K.shape[0]
     if not 0 < n_modes <= n:

@@ -24,6 +24,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from ..cache import KeyedCache, cache_key
 from ..config.models import CaseConfig
 from ..seeds import STREAM_WIND, stream_rng
 from ..wind.turbulence import cached_field
@@ -32,7 +33,30 @@ from .modes import BridgeModes, bridge_modes
 
 
 def deck_coefficients(table, angle_deg: float) -> dict[str, float]:
-    """C_D, C_L, C_M and their slopes per radian at an angle of attack, from the table."""
+    """Static coefficients of the pure deck and their slopes at an angle of attack.
+
+    Linear interpolation in the table; the slopes are the table's finite differences
+    (``numpy.gradient``, second order inside, first order at the ends) with respect to the
+    angle in radians, interpolated the same way.
+
+    Parameters
+    ----------
+    table : sequence of (float, float, float, float)
+        Rows (angle of attack [deg], C_D [-], C_L [-], C_M [-]), angles increasing
+        (``bridge.deck_coefficients.table``).
+    angle_deg : float
+        Mean angle of attack alpha_wd [deg].
+
+    Returns
+    -------
+    dict of str to float
+        'CD', 'CL', 'CM' [-] and their slopes 'dCD', 'dCL', 'dCM' [1/rad].
+
+    References
+    ----------
+    Thesis 6.4.1, equation 6.15 and Figure 6.8 (C_D, C_L, C_M of the pure deck); the slopes
+    C_i' of equation 6.22.
+    """
     rows = np.array(table, dtype=float)
     a = rows[:, 0]
     out = {}
@@ -45,7 +69,23 @@ def deck_coefficients(table, angle_deg: float) -> dict[str, float]:
 
 
 def tributary_lengths(x: np.ndarray) -> np.ndarray:
-    """Half the lengths of the elements either side of each node [m]."""
+    """Tributary length of each deck node: half the lengths of the elements either side.
+
+    Parameters
+    ----------
+    x : ndarray (n,)
+        Positions of the deck nodes along the bridge, increasing [m].
+
+    Returns
+    -------
+    ndarray (n,)
+        Tributary lengths [m]; they sum to x[-1] - x[0].
+
+    References
+    ----------
+    Thesis 6.4, equation 6.14 (nodal wind loads integrated over half the lengths of the
+    elements sharing the node).
+    """
     trib = np.zeros(len(x))
     seg = np.diff(x)
     trib[:-1] += 0.5 * seg
@@ -55,7 +95,25 @@ def tributary_lengths(x: np.ndarray) -> np.ndarray:
 
 @dataclass
 class BridgeRun:
-    """Histories of the bridge alone under wind (units per field)."""
+    """Histories of the bridge alone under wind (thesis 6.4, 6.7).
+
+    Attributes
+    ----------
+    t : ndarray (n_steps,)
+        Times [s].
+    midspan_lateral, midspan_vertical : ndarray (n_steps,)
+        Lateral (uy) and vertical (uz) displacement of the deck node nearest midspan [m].
+    midspan_torsion : ndarray (n_steps,)
+        Rotation of that node about the deck axis (rx) [rad].
+    modes : BridgeModes
+        The modes used.
+    modal_frequencies : ndarray (N,)
+        Natural frequencies [Hz].
+    modal_damping : ndarray (N,)
+        Rayleigh damping ratio of each mode [-].
+    coefficients : dict
+        The deck's static coefficients [-] and slopes [1/rad] (:func:`deck_coefficients`).
+    """
 
     t: np.ndarray  # [s]
     midspan_lateral: np.ndarray  # [m]
@@ -67,25 +125,60 @@ class BridgeRun:
     coefficients: dict
 
     def rms(self) -> dict[str, float]:
+        """Standard deviation (r.m.s. about the mean) of each midspan history.
+
+        Returns
+        -------
+        dict of str to float
+            'midspan_lateral', 'midspan_vertical' [m] and 'midspan_torsion' [rad].
+        """
         return {name: float(np.std(getattr(self, name))) for name in
                 ("midspan_lateral", "midspan_vertical", "midspan_torsion")}
 
 
-_MODES_CACHE: dict[str, BridgeModes] = {}
+MODES: KeyedCache[BridgeModes] = KeyedCache(2, "bridge modes")
+"""A bridge's modes by bridge config and base folder (a sweep over a bridge key keeps each)."""
 
 
 def modes_for(case: CaseConfig, base_dir=None) -> BridgeModes:
-    key = case.bridge.model_dump_json() + str(base_dir)
-    if key not in _MODES_CACHE:
-        _MODES_CACHE.clear()
-        _MODES_CACHE[key] = bridge_modes(case.bridge, base_dir=base_dir)
-    return _MODES_CACHE[key]
+    """The modes of the case's bridge, solved once per process and bridge config.
+
+    Parameters
+    ----------
+    case : CaseConfig
+        A case with a ``bridge``.
+    base_dir : str or Path, optional
+        Folder that relative bridge-file paths are taken from (the config's folder).
+
+    Returns
+    -------
+    BridgeModes
+        Frequencies [Hz], mass-normalised shapes and mode types (cached; do not modify).
+
+    References
+    ----------
+    Thesis 6.3 and 6.8 (the FE model of the cable-stayed bridge and its modes).
+    """
+    return MODES.get(cache_key(case.bridge.model_dump(mode="json"), str(base_dir)),
+                     lambda: bridge_modes(case.bridge, base_dir=base_dir))
 
 
 @dataclass
 class DeckWindLoads:
-    """Static plus buffeting loads on the deck's spine nodes (6.14, 6.15, 6.22), per node
-    (lumped over the tributary lengths), in global axes."""
+    """Static plus buffeting loads on the deck's spine nodes (thesis 6.4, equations 6.14,
+    6.15, 6.22), per node (lumped over the tributary lengths), in global axes.
+
+    Attributes
+    ----------
+    t : ndarray (n_t,)
+        Times of the wind samples [s].
+    nodal : ndarray (n_deck, 3, n_t)
+        Y force [N], Z force [N] and moment about X [N m] per node and time.
+    static : ndarray (n_deck, 3)
+        The mean wind's part of ``nodal`` [N, N, N m].
+    coefficients : dict
+        The deck's static coefficients [-] and slopes [1/rad] used.
+    """
 
     t: np.ndarray  # (n_t,) times of the wind samples [s]
     nodal: np.ndarray  # (n_deck, 3, n_t): Y force [N], Z force [N], moment about X [N m]
@@ -94,8 +187,40 @@ class DeckWindLoads:
 
 
 def deck_wind_loads(case: CaseConfig, modes: BridgeModes, field, x_offset: float, duration: float) -> DeckWindLoads:
-    """The deck's wind loads from a turbulent ``field`` (None: mean wind only) whose road
-    position x_offset is the deck's first node."""
+    """The deck's static and buffeting wind loads at its spine nodes (module docstring).
+
+    The fluctuations u, w are interpolated linearly from the field's points to the deck
+    nodes at every wind sample, and each node's load per metre is multiplied by its
+    tributary length.
+
+    Parameters
+    ----------
+    case : CaseConfig
+        A case with a ``bridge``: wind speed [m/s], air density [kg/m^3], side, deck
+        coefficients and admittance.
+    modes : BridgeModes
+        The bridge's modes (deck node positions [m] and deck width B [m]).
+    field : TurbulentField or None
+        The turbulent wind along the road (u, w [m/s] on the field's x [m] and t [s]);
+        None, or a zero mean speed, for the mean wind alone.
+    x_offset : float
+        Road position of the deck's first node in the field's x [m] (the approach length of
+        a crossing, 0 for the bridge alone).
+    duration : float
+        Length of the run [s]; without a field the loads are constant over [0, duration + 1].
+
+    Returns
+    -------
+    DeckWindLoads
+        Nodal loads in global axes: drag along +Y for wind from the right, lift up (+Z),
+        moment nose-up (windward edge up), i.e. about -X for wind from the right.
+
+    References
+    ----------
+    Thesis 6.4.1 and 6.4.2, equations 6.14, 6.15 and 6.22 (quasi-steady buffeting after
+    Davenport 1962 and Scanlan 1978, the drag's w-term with C_D' as in 6.23a, the lift's
+    with C_L' + C_D as in the literature where 6.22b prints C_L + C_D).
+    """
     br = case.bridge
     x = modes.deck_x
     trib = tributary_lengths(x)
@@ -128,8 +253,24 @@ def deck_wind_loads(case: CaseConfig, modes: BridgeModes, field, x_offset: float
 
 
 def modal_loads(nodal: np.ndarray, phi: np.ndarray) -> np.ndarray:
-    """Generalised forces of nodal loads (n_deck, 3[, n_t]) on deck shapes phi (n_deck, 6, N):
-    (N,) or (n_t, N)."""
+    """Generalised (modal) forces of nodal deck loads.
+
+    Parameters
+    ----------
+    nodal : ndarray (n_deck, 3) or (n_deck, 3, n_t)
+        Y force [N], Z force [N] and moment about X [N m] per deck node (and time).
+    phi : ndarray (n_deck, 6, N)
+        Deck-spine mode shapes ux, uy, uz [m], rx, ry, rz [rad] per unit modal coordinate.
+
+    Returns
+    -------
+    ndarray (N,) or (n_t, N)
+        f_r = sum over nodes of F_Y uy + F_Z uz + M_X rx [N m per unit modal coordinate].
+
+    References
+    ----------
+    Thesis 6.7 (the bridge's equation 6.11 in modal coordinates, f = Phi^T F).
+    """
     comps = phi[:, 1:4, :]  # uy, uz, rx
     if nodal.ndim == 2:
         return np.einsum("nc,ncr->r", nodal, comps)
@@ -137,8 +278,33 @@ def modal_loads(nodal: np.ndarray, phi: np.ndarray) -> np.ndarray:
 
 
 def modal_system(case: CaseConfig, modes: BridgeModes) -> ModalSystem:
-    """Frequencies, Rayleigh damping and (when on) the thin plate's or the user's
-    self-excited matrices of the case's bridge."""
+    """The modal equations of the case's bridge, with the self-excited loads when on.
+
+    Unit modal masses, Rayleigh damping fixed on ``bridge.damping`` and, when
+    ``bridge.self_excited`` is true and the mean wind is positive, the aeroelastic matrices
+    of the Roger fit of the thin plate's (or the user's) flutter derivatives moved to the
+    left-hand side.
+
+    Parameters
+    ----------
+    case : CaseConfig
+        A case with a ``bridge`` (damping, self-excited switches, mean wind [m/s], air
+        density [kg/m^3], wind side).
+    modes : BridgeModes
+        The bridge's modes (frequencies [Hz], deck shapes, deck width [m]).
+
+    Returns
+    -------
+    ModalSystem
+        Me [-], Ce [1/s], Ke [1/s^2] (per unit modal mass), lag matrices E and lag rates
+        lam [1/s] (none without self-excited loads).
+
+    References
+    ----------
+    Thesis 6.3 (equations 6.12-6.13, Rayleigh damping), 6.4.3 and 2.3.1.3 (equations 6.24,
+    2.9-2.11, self-excited loads from flutter derivatives; Scanlan and Tomko 1971, Roger
+    1977, Bucher and Lin 1988).
+    """
     br = case.bridge
     omega = 2 * math.pi * modes.frequencies_hz
     d = br.damping
@@ -165,7 +331,29 @@ def modal_system(case: CaseConfig, modes: BridgeModes) -> ModalSystem:
 def simulate_bridge(case: CaseConfig, seed: int | None = None, base_dir=None) -> BridgeRun:
     """The bridge of ``case`` under its wind (mean + turbulence), no vehicle.
 
-    ``base_dir``: folder relative bridge-file paths are taken from (the config's folder).
+    The modal system starts at its static equilibrium under the mean wind and is integrated
+    by Newmark's average acceleration at ``bridge.time_step``, the self-excited lag states
+    implicit in the step.
+
+    Parameters
+    ----------
+    case : CaseConfig
+        A case with a ``bridge``.
+    seed : int, optional
+        Seed of the wind's random streams; the case's ``seed`` by default.
+    base_dir : str or Path, optional
+        Folder relative bridge-file paths are taken from (the config's folder).
+
+    Returns
+    -------
+    BridgeRun
+        Midspan histories [m, rad] at every bridge time step, and the modes used.
+
+    References
+    ----------
+    Thesis 6.4 (equations 6.14, 6.15, 6.22, 6.24) and 6.7 (Newmark-beta); Newmark, N. M.
+    (1959). A method of computation for structural dynamics. *J. Eng. Mech. Div.*, ASCE,
+    85(EM3), 67-94.
     """
     seed = case.seed if seed is None else int(seed)
     br = case.bridge

@@ -103,7 +103,28 @@ def _place(out, block, idx):
 
 
 def beam_stiffness_local_batch(E, G, A, Iy, Iz, J, L):
-    """Vectorised :func:`beam_stiffness_local`: broadcastable inputs, returns (n, 12, 12)."""
+    """Vectorised :func:`beam_stiffness_local` for n elements at once.
+
+    Parameters
+    ----------
+    E, G, A, Iy, Iz, J, L : float or array_like
+        As in :func:`beam_stiffness_local` ([Pa], [Pa], [m^2], [m^4], [m^4], [m^4], [m]),
+        broadcast against each other to n elements.
+
+    Returns
+    -------
+    ndarray (n, 12, 12)
+        Local stiffness matrices [N/m, N, N m/rad].
+
+    Raises
+    ------
+    ValueError
+        If a length is not positive.
+
+    References
+    ----------
+    Thesis 6.3; Przemieniecki (1968, ch. 5).
+    """
     E, G, A, Iy, Iz, J, L = _as_batch(E, G, A, Iy, Iz, J, L)
     if np.any(L <= 0):
         raise ValueError("beam length must be positive")
@@ -144,12 +165,46 @@ def beam_stiffness_local(E, G, A, Iy, Iz, J, L):
     -------
     ndarray (12, 12)
         Symmetric stiffness [N/m, N, N m/rad] on ``(ux, uy, uz, rx, ry, rz)_i, (...)_j``.
+
+    Raises
+    ------
+    ValueError
+        If ``L`` is not positive.
+
+    References
+    ----------
+    Thesis 6.3 (spatial beam elements, six DOFs per node); Przemieniecki, J. S. (1968).
+    *Theory of Matrix Structural Analysis*, ch. 5; McGuire, Gallagher and Ziemian (2000),
+    *Matrix Structural Analysis*, ch. 4.
     """
     return beam_stiffness_local_batch(E, G, A, Iy, Iz, J, L)[0]
 
 
 def beam_mass_local_batch(rho_A, rho_J, L, lumped=False):
-    """Vectorised :func:`beam_mass_local`: broadcastable inputs, returns (n, 12, 12)."""
+    """Vectorised :func:`beam_mass_local` for n elements at once.
+
+    Parameters
+    ----------
+    rho_A, rho_J, L : float or array_like
+        Mass per length [kg/m], polar mass moment per length [kg m^2/m] and length [m],
+        broadcast against each other to n elements.
+    lumped : bool
+        Diagonal (HRZ) lumped mass instead of the consistent one.
+
+    Returns
+    -------
+    ndarray (n, 12, 12)
+        Local mass matrices [kg, kg m, kg m^2].
+
+    Raises
+    ------
+    ValueError
+        If a length is not positive.
+
+    References
+    ----------
+    Thesis 6.3; Przemieniecki (1968, ch. 11); Hinton, Rock and Zienkiewicz (1976).
+    """
     rho_A, rho_J, L = _as_batch(rho_A, rho_J, L)
     if np.any(L <= 0):
         raise ValueError("beam length must be positive")
@@ -203,6 +258,17 @@ def beam_mass_local(rho_A, rho_J, L, lumped=False):
     -------
     ndarray (12, 12)
         Symmetric mass matrix [kg, kg m, kg m^2].
+
+    Raises
+    ------
+    ValueError
+        If ``L`` is not positive.
+
+    References
+    ----------
+    Thesis 6.3 (lumped or consistent mass); Przemieniecki, J. S. (1968). *Theory of Matrix
+    Structural Analysis*, ch. 11; Hinton, E., Rock, T. and Zienkiewicz, O. C. (1976).
+    *Earthq. Eng. Struct. Dyn.* 4, 245-249 (HRZ lumping).
     """
     return beam_mass_local_batch(rho_A, rho_J, L, lumped)[0]
 
@@ -213,6 +279,16 @@ def default_reference(xi, xj):
     With the global Z reference a horizontal element gets its local y axis vertical (up),
     so ``Iz`` is the vertical-bending inertia of a deck; a vertical element (tower, pier)
     gets local y along global X.
+
+    Parameters
+    ----------
+    xi, xj : array_like (3,) or (n, 3)
+        Global coordinates of the end nodes [m].
+
+    Returns
+    -------
+    ndarray (3,) or (n, 3)
+        Unit reference vector(s) [-] in global components.
     """
     e = np.asarray(xj, dtype=float) - np.asarray(xi, dtype=float)
     e = e / np.linalg.norm(e, axis=-1, keepdims=True)
@@ -221,7 +297,27 @@ def default_reference(xi, xj):
 
 
 def beam_local_axes_batch(xi, xj, ref=None):
-    """Vectorised :func:`beam_local_axes`: (n, 3) inputs, returns R (n, 3, 3) and L (n,)."""
+    """Vectorised :func:`beam_local_axes` for n elements at once.
+
+    Parameters
+    ----------
+    xi, xj : array_like (n, 3)
+        Global coordinates of the end nodes [m].
+    ref : array_like (n, 3) or (3,), optional
+        Reference vectors; a zero row, or None for all, selects :func:`default_reference`.
+
+    Returns
+    -------
+    R : ndarray (n, 3, 3)
+        Rows are the local x, y, z unit vectors in global components.
+    L : ndarray (n,)
+        Element lengths [m].
+
+    Raises
+    ------
+    ValueError
+        On an element of zero length or a reference vector parallel to the element axis.
+    """
     xi = np.atleast_2d(np.asarray(xi, dtype=float))
     xj = np.atleast_2d(np.asarray(xj, dtype=float))
     d = xj - xi
@@ -266,6 +362,16 @@ def beam_local_axes(xi, xj, ref=None):
         Rows are the local x, y, z unit vectors in global components (``u_local = R u_global``).
     L : float
         Element length [m].
+
+    Raises
+    ------
+    ValueError
+        On an element of zero length or a reference vector parallel to the element axis.
+
+    References
+    ----------
+    McGuire, W., Gallagher, R. H. and Ziemian, R. D. (2000). *Matrix Structural Analysis*,
+    2nd ed., ch. 5.
     """
     R, L = beam_local_axes_batch(xi, xj, None if ref is None else np.atleast_2d(ref))
     return R[0], float(L[0])
@@ -291,7 +397,17 @@ def beam_transformation(xi, xj, ref=None):
     Returns
     -------
     ndarray (12, 12)
-        Orthogonal matrix, local to global.
+        Orthogonal matrix, local to global [-].
+
+    Raises
+    ------
+    ValueError
+        On an element of zero length or a reference vector parallel to the element axis.
+
+    References
+    ----------
+    Thesis 6.3 (element matrices assembled in the global system); McGuire, Gallagher and
+    Ziemian (2000, ch. 5).
     """
     R, _ = beam_local_axes(xi, xj, ref)
     return np.kron(np.eye(4), R.T)
@@ -324,6 +440,16 @@ def bar_stiffness_global(E, A, xi, xj):
     -------
     ndarray (6, 6)
         Stiffness [N/m] on ``(ux, uy, uz)_i, (ux, uy, uz)_j``.
+
+    Raises
+    ------
+    ValueError
+        If the bar has zero length.
+
+    References
+    ----------
+    Thesis 6.3 (bar elements of the cables); Przemieniecki, J. S. (1968). *Theory of Matrix
+    Structural Analysis*, ch. 5.
     """
     e, L = _bar_geometry(xi, xj)
     k = E * A / L * np.outer(e, e)
@@ -350,6 +476,16 @@ def geometric_stiffness_bar(N, xi, xj):
     -------
     ndarray (6, 6)
         Geometric stiffness [N/m] on ``(ux, uy, uz)_i, (ux, uy, uz)_j``.
+
+    Raises
+    ------
+    ValueError
+        If the bar has zero length.
+
+    References
+    ----------
+    McGuire, W., Gallagher, R. H. and Ziemian, R. D. (2000). *Matrix Structural Analysis*,
+    2nd ed., ch. 9; Przemieniecki, J. S. (1968), ch. 15.
     """
     e, L = _bar_geometry(xi, xj)
     p = N / L * (np.eye(3) - np.outer(e, e))
@@ -375,6 +511,16 @@ def bar_mass_global(rho_A, L, lumped=True):
     -------
     ndarray (6, 6)
         Mass [kg] on ``(ux, uy, uz)_i, (ux, uy, uz)_j``.
+
+    Raises
+    ------
+    ValueError
+        If ``L`` is not positive.
+
+    References
+    ----------
+    Thesis 6.3 (lumped or consistent mass); Przemieniecki, J. S. (1968). *Theory of Matrix
+    Structural Analysis*, ch. 11.
     """
     if L <= 0:
         raise ValueError("bar length must be positive")
@@ -408,6 +554,16 @@ def ernst_modulus(E, sigma, gamma_w, l_h):
     -------
     float or ndarray
         Equivalent modulus [Pa].
+
+    Raises
+    ------
+    ValueError
+        If a stress is not positive.
+
+    References
+    ----------
+    Ernst, H. J. (1965). Der E-Modul von Seilen unter Berücksichtigung des Durchhanges.
+    *Der Bauingenieur* 40(2), 52-55.
     """
     sigma = np.asarray(sigma, dtype=float)
     if np.any(sigma <= 0):

@@ -106,6 +106,11 @@ def theodorsen(k):
     ------
     ValueError
         If any k is negative or not finite.
+
+    References
+    ----------
+    Thesis 2.3.1.3, equation 2.4; Theodorsen, T. (1935). General theory of aerodynamic
+    instability and the mechanism of flutter. NACA Report 496.
     """
     k = np.asarray(k, dtype=float)
     if np.any(~np.isfinite(k)) or np.any(k < 0):
@@ -131,6 +136,11 @@ class FlutterDerivatives:
     H1, H2, H3, H4, A1, A2, A3, A4 : ndarray
         The derivatives [-] at ``K``, in the sign convention of the module docstring (h and
         L_se positive downward, alpha and M_se positive nose-up).
+
+    References
+    ----------
+    Thesis 2.3.1.3, equation 2.6; Scanlan, R. H. and Tomko, J. J. (1971); Simiu and
+    Scanlan (1996).
     """
 
     K: np.ndarray
@@ -145,21 +155,45 @@ class FlutterDerivatives:
 
     @property
     def H(self) -> np.ndarray:
-        """H1*..H4* stacked, shape (4, n_K)."""
+        """H1*..H4* stacked.
+
+        Returns
+        -------
+        ndarray (4, n_K)
+            H1*, H2*, H3*, H4* [-], one row each.
+        """
         return np.vstack([np.atleast_1d(x) for x in (self.H1, self.H2, self.H3, self.H4)])
 
     @property
     def A(self) -> np.ndarray:
-        """A1*..A4* stacked, shape (4, n_K)."""
+        """A1*..A4* stacked.
+
+        Returns
+        -------
+        ndarray (4, n_K)
+            A1*, A2*, A3*, A4* [-], one row each.
+        """
         return np.vstack([np.atleast_1d(x) for x in (self.A1, self.A2, self.A3, self.A4)])
 
     def as_dict(self) -> dict[str, np.ndarray]:
-        """The eight derivatives by name ('H1' .. 'A4')."""
+        """The eight derivatives by name.
+
+        Returns
+        -------
+        dict of str to ndarray
+            'H1' .. 'H4', 'A1' .. 'A4' [-].
+        """
         names = ("H1", "H2", "H3", "H4", "A1", "A2", "A3", "A4")
         return {n: getattr(self, n) for n in names}
 
     def matrix(self) -> np.ndarray:
-        """The self-excited load matrix Q(K), shape (n_K, 2, 2); see :func:`aerodynamic_matrix`."""
+        """The self-excited load matrix of these derivatives.
+
+        Returns
+        -------
+        ndarray of complex (n_K, 2, 2)
+            Q(K) [-]; see :func:`aerodynamic_matrix`.
+        """
         return aerodynamic_matrix(self.K, self.H, self.A)
 
 
@@ -201,6 +235,16 @@ def thin_plate_derivatives(K) -> FlutterDerivatives:
     -------
     FlutterDerivatives
         H1*..H4*, A1*..A4* [-], each of the shape of ``K``.
+
+    Raises
+    ------
+    ValueError
+        If any K is not positive or not finite.
+
+    References
+    ----------
+    Thesis 2.3.1.3, equations 2.3-2.6, and 6.8 (the deck's derivatives approximated by the
+    thin plate's, Theodorsen 1935); Scanlan and Tomko (1971); Simiu and Scanlan (1996).
     """
     K = np.asarray(K, dtype=float)
     if np.any(~np.isfinite(K)) or np.any(K <= 0):
@@ -244,6 +288,15 @@ def aerodynamic_matrix(K, H, A) -> np.ndarray:
     -------
     ndarray of complex, shape (n, 2, 2)
         Q(K) [-].
+
+    Raises
+    ------
+    ValueError
+        If H or A do not have shape (4, len(K)).
+
+    References
+    ----------
+    Thesis 2.3.1.3, equations 2.6 and 2.8 (the loads in the frequency domain).
     """
     K = np.atleast_1d(np.asarray(K, dtype=float))
     H = np.asarray(H, dtype=float).reshape(4, -1)
@@ -260,7 +313,24 @@ def aerodynamic_matrix(K, H, A) -> np.ndarray:
 
 
 def derivatives_from_matrix(K, Q) -> FlutterDerivatives:
-    """Inverse of :func:`aerodynamic_matrix`: H1*..A4* [-] from Q(K), shape (n, 2, 2)."""
+    """Flutter derivatives from the self-excited load matrix (inverse of :func:`aerodynamic_matrix`).
+
+    Parameters
+    ----------
+    K : array_like, shape (n,)
+        Reduced frequency B omega / U > 0 [-].
+    Q : array_like of complex, shape (n, 2, 2)
+        Q(K) [-] in the module convention.
+
+    Returns
+    -------
+    FlutterDerivatives
+        H1*..H4*, A1*..A4* [-] at ``K``.
+
+    References
+    ----------
+    Thesis 2.3.1.3, equation 2.6.
+    """
     K = np.atleast_1d(np.asarray(K, dtype=float))
     Q = np.asarray(Q, dtype=complex).reshape(K.size, 2, 2)
     K2 = K**2
@@ -317,7 +387,18 @@ class JonesApproximation:
         return out
 
     def wagner(self, s):
-        """Wagner's indicial function Phi(s) [-] at the reduced time s = U t / b [-]."""
+        """Wagner's indicial function of the approximation.
+
+        Parameters
+        ----------
+        s : float or array_like
+            Reduced time s = U t / b [-] (b the half chord).
+
+        Returns
+        -------
+        float or ndarray
+            Phi(s) = c0 - sum_j a_j exp(-b_j s) [-].
+        """
         s = np.asarray(s, dtype=float)
         out = self.c0 + 0.0 * s
         for a, d in zip(self.amplitudes, self.lags, strict=True):
@@ -326,7 +407,13 @@ class JonesApproximation:
 
     @property
     def lags_full_chord(self) -> tuple[float, ...]:
-        """The lags for Scanlan's K = B omega / U = 2 k (per unit s = U t / B): 2 b_j."""
+        """The lags for Scanlan's K = B omega / U = 2 k.
+
+        Returns
+        -------
+        tuple of float
+            2 b_j [-], per unit reduced time s = U t / B (B the full chord).
+        """
         return tuple(2.0 * d for d in self.lags)
 
 
@@ -339,6 +426,11 @@ def jones_approximation() -> JonesApproximation:
         c0 = 1, a = (0.165, 0.335), b = (0.0455, 0.3) (half-chord reduced frequency). Its
         error against the exact C(k) over 0.01 <= k <= 2 is at most 2.1 % in magnitude
         (near k = 1), 1.3 degrees in phase and 0.015 in |C_Jones - C| (verification tests).
+
+    References
+    ----------
+    Thesis 2.3.1.3, equation 2.5 (Fung 1955); Jones, R. T. (1940). The unsteady lift of a
+    wing of finite aspect ratio. NACA Report 681.
     """
     return JonesApproximation()
 
@@ -384,6 +476,11 @@ class RationalFit:
         sqrt(sum |Q_fit - Q|^2 / sum |Q|^2) over the fitted K and the four entries.
     max_relative_error : float
         max over K and entries of |Q_fit - Q| / |Q| (entries with Q = 0 skipped).
+
+    References
+    ----------
+    Thesis 2.3.1.3, equations 2.9-2.11 (rational filters, Bucher and Lin 1988); Roger, K. L.
+    (1977). Airplane math modeling methods for active control design. AGARD-CP-228.
     """
 
     lags: np.ndarray
@@ -393,13 +490,35 @@ class RationalFit:
     max_relative_error: float
 
     def matrix(self, K) -> np.ndarray:
-        """The fitted Q(i K), shape (n, 2, 2), at reduced frequencies ``K`` [-]."""
+        """The fitted self-excited load matrix.
+
+        Parameters
+        ----------
+        K : float or array_like, shape (n,)
+            Reduced frequencies B omega / U [-].
+
+        Returns
+        -------
+        ndarray of complex (n, 2, 2)
+            Q(i K) of the fit [-].
+        """
         K = np.atleast_1d(np.asarray(K, dtype=float))
         basis = _roger_basis(K, self.lags)  # (n, 3 + n_lags), complex
         return np.einsum("nj,jab->nab", basis, self.coefficients)
 
     def derivatives(self, K) -> FlutterDerivatives:
-        """The flutter derivatives [-] that the fit implies at ``K``."""
+        """The flutter derivatives that the fit implies.
+
+        Parameters
+        ----------
+        K : float or array_like, shape (n,)
+            Reduced frequencies B omega / U > 0 [-].
+
+        Returns
+        -------
+        FlutterDerivatives
+            H1*..H4*, A1*..A4* [-] at ``K``.
+        """
         K = np.atleast_1d(np.asarray(K, dtype=float))
         return derivatives_from_matrix(K, self.matrix(K))
 
@@ -423,6 +542,10 @@ class RationalFit:
         dict
             'K_a' [N/m^2, N/m / N m/m^2, N m/m] (2 x 2), 'C_a' (times s), 'M_a' (times s^2),
             'E' (n_lags, 2, 2) [N/m, N m/m per unit state], 'lam' (n_lags,) [1/s] and 'T'.
+
+        References
+        ----------
+        Thesis 2.3.1.3, equation 2.11 (the impulse responses in physical time); Roger (1977).
         """
         S = 0.5 * rho * U**2 * np.diag([B, B**2])
         T = np.diag([1.0 / B, 1.0])
@@ -505,6 +628,12 @@ def fit_rational(K, H, A, n_lags: int = 2, lags=None, *, fit_lags: bool = True,
     RationalFit
         Lags, coefficient matrices A_0 .. A_(n_lags+2), and the relative errors of the fit.
 
+    Raises
+    ------
+    ValueError
+        If a K or a lag is not positive, ``n_lags`` is negative, there are fewer real data
+        (2 n) than coefficients (3 + n_lags) per entry, or ``weighting`` is unknown.
+
     Notes
     -----
     C(k) has a k log k branch at k = 0 that no finite sum of lags represents, so the low-K
@@ -513,6 +642,11 @@ def fit_rational(K, H, A, n_lags: int = 2, lags=None, *, fit_lags: bool = True,
     entry of Q relative to |Q_ij(K)| is 1.1 %, 0.28 % and 0.06 % with 2, 3 and 4 fitted
     lags ('relative'); the largest error of a derivative relative to its largest value is
     6 %, 0.9 % and 0.12 % ('derivative', H2* the worst).
+
+    References
+    ----------
+    Thesis 2.3.1.3, equations 2.9-2.11, and 6.4.3; Roger, K. L. (1977). AGARD-CP-228;
+    Bucher, C. G. and Lin, Y. K. (1988). *J. Eng. Mech.*, ASCE, 114(12), 2055-2071.
     """
     K = np.atleast_1d(np.asarray(K, dtype=float))
     if np.any(K <= 0):

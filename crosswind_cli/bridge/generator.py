@@ -60,6 +60,13 @@ class BridgeLayout:
         The spine's nodes, in order of X.
     tower_nodes : ndarray of int
         Every node of the towers.
+    info : dict
+        Summary of the generated bridge: tower and auxiliary-pier positions X [m], cables per
+        fan and in all [-], deck level and tower top Z [m], range of the cable areas [m^2].
+
+    References
+    ----------
+    Thesis 6.3 (beams for deck and towers, bars for the cables) and 6.8 (the example bridge).
     """
 
     nodes: np.ndarray
@@ -80,11 +87,38 @@ class BridgeLayout:
 
     @property
     def deck_x(self) -> np.ndarray:
+        """Positions X of the deck-spine nodes along the bridge [m], increasing."""
         return self.nodes[self.deck_nodes, 0]
 
 
 def cable_stayed_layout(cfg: CableStayedBridge) -> BridgeLayout:
-    """Generate the bridge's layout from its parameters."""
+    """Generate the two-tower cable-stayed bridge's layout from its parameters.
+
+    The deck spine is divided at every cable station, tower, auxiliary pier and abutment,
+    and subdivided to ``deck.element_length``; each tower leg is divided at the cross beams
+    and the cable anchors and subdivided to ``towers.element_length``. Each cable is sized
+    for the dead load it carries: half the deck weight over one cable spacing (two planes),
+    divided by the sine of its inclination, at ``cables.dead_load_stress``; its modulus is
+    Ernst's equivalent modulus at that stress (``cables.modulus = 'ernst'``) or E.
+
+    Parameters
+    ----------
+    cfg : CableStayedBridge
+        Spans and deck level [m], deck, cable and tower sections (SI; units per key).
+
+    Returns
+    -------
+    BridgeLayout
+        Nodes [m], beam and bar elements with their sections, the cables' areas [m^2],
+        moduli [Pa], masses per metre [kg/m] and dead-load tensions [N], supports and rigid
+        links (cable anchors to the spine).
+
+    References
+    ----------
+    Thesis 6.3 (FE model of the long-span cable-stayed bridge) and 6.8 (688 m main span,
+    34 m deck, two towers); Ernst (1965) for the cables' modulus. The values the thesis does
+    not give are the documented defaults of :class:`~crosswind_cli.config.bridge.CableStayedBridge`.
+    """
     deck, cab, tw = cfg.deck, cfg.cables, cfg.towers
     L_total = 2 * cfg.side_span + cfg.main_span
     x_towers = (cfg.side_span, cfg.side_span + cfg.main_span)

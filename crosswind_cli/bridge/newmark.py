@@ -41,7 +41,26 @@ def _lu_solve(lu, piv, b, x):
 
 @njit(cache=True, inline="always")
 def newmark_constants(dt, beta, gamma):
-    """The six integration constants of Newmark-beta (Newmark 1959; Chopra, Table 5.4.2)."""
+    """The six integration constants of Newmark-beta (Newmark 1959; Chopra, Table 5.4.2).
+
+    Parameters
+    ----------
+    dt : float
+        Time step [s].
+    beta, gamma : float
+        Newmark parameters [-].
+
+    Returns
+    -------
+    c1, c2, c3, c4, c5, c6 : float
+        1 / (beta dt^2) [1/s^2], 1 / (beta dt) [1/s], 1 / (2 beta) - 1 [-],
+        gamma / (beta dt) [1/s], gamma / beta - 1 [-] and dt (gamma / (2 beta) - 1) [s].
+
+    References
+    ----------
+    Newmark, N. M. (1959). A method of computation for structural dynamics. *J. Eng. Mech.
+    Div.*, ASCE, 85(EM3), 67-94; Chopra, A. K. *Dynamics of Structures*, Table 5.4.2.
+    """
     return (
         1.0 / (beta * dt * dt),
         1.0 / (beta * dt),
@@ -59,7 +78,32 @@ def newmark_history_load(M, C, E, al, be, up, vp, ap, zeta, dt, beta, gamma, mte
         out = M (c1 u + c2 v + c3 a) + C (c4 u + c5 v + c6 a) + sum_l E_l (al_l zeta_l - be_l u)
 
     with the constants of :func:`newmark_constants` and the lag states of
-    :func:`newmark_kernel` (``E`` with zero lags for none). ``mterm``, ``cterm``: scratch (n,).
+    :func:`newmark_kernel` (``E`` with zero lags for none).
+
+    Parameters
+    ----------
+    M, C : ndarray (n, n)
+        Mass [kg] and damping [N s/m] (or their modal counterparts).
+    E : ndarray (n_lags, n, n)
+        Lag-state matrices (n_lags = 0 for none).
+    al, be : ndarray (n_lags,)
+        Lag-state update coefficients [-] (:meth:`~crosswind_cli.bridge.modal.ModalSystem.lag_coefficients`).
+    up, vp, ap : ndarray (n,)
+        Displacement [m], velocity [m/s] and acceleration [m/s^2] of the previous step.
+    zeta : ndarray (n_lags, n)
+        Lag states of the previous step [m].
+    dt : float
+        Time step [s].
+    beta, gamma : float
+        Newmark parameters [-].
+    mterm, cterm : ndarray (n,)
+        Scratch space.
+    out : ndarray (n,)
+        Receives the effective load [N] (add P at the new time before solving).
+
+    References
+    ----------
+    Newmark (1959); thesis 6.7.
     """
     n = up.shape[0]
     c1, c2, c3, c4, c5, c6 = newmark_constants(dt, beta, gamma)
@@ -79,7 +123,27 @@ def newmark_history_load(M, C, E, al, be, up, vp, ap, zeta, dt, beta, gamma, mte
 
 @njit(cache=True, nogil=True)
 def newmark_velocity_acceleration(x, up, vp, ap, dt, beta, gamma, v, a):
-    """Velocity and acceleration (into ``v``, ``a``) that go with the new displacement ``x``."""
+    """Velocity and acceleration that go with the new displacement of a Newmark step.
+
+    a = c1 (x - up) - c2 vp - c3 ap and v = vp + dt ((1 - gamma) ap + gamma a).
+
+    Parameters
+    ----------
+    x : ndarray (n,)
+        New displacement [m].
+    up, vp, ap : ndarray (n,)
+        Displacement [m], velocity [m/s] and acceleration [m/s^2] of the previous step.
+    dt : float
+        Time step [s].
+    beta, gamma : float
+        Newmark parameters [-].
+    v, a : ndarray (n,)
+        Receive the new velocity [m/s] and acceleration [m/s^2].
+
+    References
+    ----------
+    Newmark (1959).
+    """
     c1, c2, c3, _, _, _ = newmark_constants(dt, beta, gamma)
     for i in range(x.shape[0]):
         a[i] = c1 * (x[i] - up[i]) - c2 * vp[i] - c3 * ap[i]
@@ -88,7 +152,21 @@ def newmark_velocity_acceleration(x, up, vp, ap, dt, beta, gamma, v, a):
 
 @njit(cache=True, nogil=True)
 def newmark_lag_update(zeta, al, be, up, u):
-    """Advance the lag states by the trapezoidal rule: zeta_l = al_l zeta_l + be_l (u - up)."""
+    """Advance the lag states by the trapezoidal rule: zeta_l = al_l zeta_l + be_l (u - up).
+
+    Parameters
+    ----------
+    zeta : ndarray (n_lags, n)
+        Lag states [m], updated in place.
+    al, be : ndarray (n_lags,)
+        Update coefficients [-].
+    up, u : ndarray (n,)
+        Displacements of the previous and the new step [m].
+
+    References
+    ----------
+    Thesis 2.3.1.3, equation 2.11 (first-order lag filters of the self-excited loads).
+    """
     for lg in range(zeta.shape[0]):
         for i in range(u.shape[0]):
             zeta[lg, i] = al[lg] * zeta[lg, i] + be[lg] * (u[i] - up[i])
@@ -96,12 +174,41 @@ def newmark_lag_update(zeta, al, be, up, u):
 
 @njit(cache=True, nogil=True)
 def newmark_kernel(M, C, lu, piv, P, dt, u0, v0, a0, beta, gamma, E, al, be):
-    """The Newmark loop on dense arrays; returns displacement, velocity, acceleration (n_steps, n).
+    """The Newmark loop on dense arrays.
 
     Optional lag states (``E`` of shape (n_lags, n, n), ``al``, ``be`` of length n_lags; pass
     n_lags = 0 for none) add the force sum_l E_l z_l with z_l integrated by the trapezoidal
     rule, z_l,s = al_l z_l,s-1 + be_l (u_s - u_s-1); the part ``-sum_l be_l E_l`` of it must
-    already be in the factorised effective stiffness (``self_excited`` does this).
+    already be in the factorised effective stiffness (``self_excited`` does this). The lag
+    states start at zero.
+
+    Parameters
+    ----------
+    M, C : ndarray (n, n)
+        Mass [kg] and damping [N s/m] (or their modal counterparts).
+    lu, piv : ndarray
+        LU factors of the effective stiffness (``scipy.linalg.lu_factor``; ``piv`` int64).
+    P : ndarray (n_steps, n)
+        Load history [N] at t_s = s dt.
+    dt : float
+        Time step [s].
+    u0, v0, a0 : ndarray (n,)
+        Initial displacement [m], velocity [m/s] and acceleration [m/s^2].
+    beta, gamma : float
+        Newmark parameters [-].
+    E : ndarray (n_lags, n, n)
+        Lag-state matrices.
+    al, be : ndarray (n_lags,)
+        Lag-state update coefficients [-].
+
+    Returns
+    -------
+    U, V, A : ndarray (n_steps, n)
+        Displacements [m], velocities [m/s] and accelerations [m/s^2].
+
+    References
+    ----------
+    Thesis 6.7; Newmark (1959).
     """
     n_steps, n = P.shape
     U = np.empty((n_steps, n))
@@ -153,6 +260,18 @@ def newmark(M, C, K, P, dt, u0, v0, beta: float = 0.25, gamma: float = 0.5):
     -------
     u, v, a : ndarray (n_steps, n)
         Displacements [m], velocities [m/s] and accelerations [m/s^2].
+
+    Raises
+    ------
+    ValueError
+        If the matrices are not n x n and P not n_steps x n, or dt, beta or gamma is not
+        positive.
+
+    References
+    ----------
+    Thesis 6.7 (the bridge's equation 6.11 by the Newmark-beta method); Newmark, N. M.
+    (1959). A method of computation for structural dynamics. *J. Eng. Mech. Div.*, ASCE,
+    85(EM3), 67-94.
     """
     Md, Cd, Kd = _dense(M), _dense(C), _dense(K)
     P = np.ascontiguousarray(np.asarray(P, dtype=np.float64))

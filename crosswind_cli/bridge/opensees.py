@@ -1,6 +1,6 @@
-"""Export of an :class:`~crosswind_cli.bridge.assembly.FEModel` as a standalone OpenSeesPy
-script, for an independent check of the bridge's natural frequencies in OpenSees
-(McKenna, Scott and Fenves 2010, *J. Comput. Civ. Eng.* 24(1), 95-107).
+"""Export of an :class:`~crosswind_cli.bridge.assembly.FEModel` (the bridge model of thesis
+6.3) as a standalone OpenSeesPy script, for an independent check of the bridge's natural
+frequencies in OpenSees (McKenna, Scott and Fenves 2010, *J. Comput. Civ. Eng.* 24(1), 95-107).
 
 :func:`export_opensees` writes plain Python (``import openseespy.opensees as ops``) that
 rebuilds the model and ends with an eigen analysis printing one ``FREQ <i> <hz>`` line per
@@ -173,6 +173,30 @@ def opensees_equivalent(model: FEModel, geometric_stiffness: bool = True,
     each beam's polar mass moment sits as nodal rotary inertia (the diagonal the script
     writes with ``ops.mass``). With ``polar="consistent"`` this is cw's model itself. With
     ``geometric_stiffness=False`` the bar tensions are dropped, as in the export.
+
+    Parameters
+    ----------
+    model : FEModel
+        The cw model (SI).
+    geometric_stiffness : bool
+        Keep the bars' dead-load tensions [N] (their geometric stiffness).
+    polar : {"lumped", "consistent"}
+        How the beams' polar mass moment reaches OpenSees (see :func:`export_opensees`).
+
+    Returns
+    -------
+    FEModel
+        A new model, one beam section per beam, whose mass matrix is the script's.
+
+    Raises
+    ------
+    ValueError
+        If ``polar`` is not one of :data:`POLAR_MASS`.
+
+    References
+    ----------
+    McKenna, F., Scott, M. H. and Fenves, G. L. (2010). Nonlinear finite-element analysis
+    software architecture using object composition. *J. Comput. Civ. Eng.* 24(1), 95-107.
     """
     _check_polar(polar)
     _, _, carried, lumps = _beam_plan(model, polar)
@@ -231,8 +255,15 @@ def export_opensees(model: FEModel, path, n_modes: int = 10, title: str = "",
     Raises
     ------
     ValueError
-        On an invalid model (:meth:`FEModel.validate`), ``n_modes`` not in ``1..`` the
-        number of unconstrained DOFs, or a point mass with a non-diagonal rotary inertia.
+        On an invalid model (:meth:`FEModel.validate`), an unknown ``polar``, ``n_modes``
+        not in ``1..`` the number of unconstrained DOFs, or a point mass with a non-diagonal
+        rotary inertia.
+    OutputError
+        If the script cannot be written.
+
+    References
+    ----------
+    Thesis 6.3 (the model checked); McKenna, Scott and Fenves (2010) (OpenSees).
     """
     model.validate()
     _check_polar(polar)
@@ -369,26 +400,52 @@ def export_opensees(model: FEModel, path, n_modes: int = 10, title: str = "",
     w("    f = math.copysign(math.sqrt(abs(lam)), lam) / (2.0 * math.pi)")
     w("    print(f'FREQ {k} {f!r}', flush=True)")
     w("ops.wipe()")
-    from ..results.textfiles import write_text_atomic
+    from ..atomic import write_text_atomic
 
     write_text_atomic(Path(path), "\n".join(out) + "\n")
 
 
 def parse_frequencies(text: str) -> np.ndarray:
-    """Frequencies [Hz] from the ``FREQ <i> <hz>`` lines of an exported script's output, in
-    mode order."""
+    """Frequencies from the ``FREQ <i> <hz>`` lines of an exported script's output.
+
+    Parameters
+    ----------
+    text : str
+        The script's standard output; other lines are ignored.
+
+    Returns
+    -------
+    ndarray
+        Frequencies [Hz] in mode order (empty when there are none).
+    """
     rows = sorted((int(i), float(f)) for i, f in _FREQ_LINE.findall(text))
     return np.array([f for _, f in rows], dtype=float)
 
 
 def run_opensees(script, python: str | None = None, timeout: float = 600.0) -> np.ndarray:
-    """Run an exported script (``python script``, default the current interpreter) and return
-    its frequencies [Hz].
+    """Run an exported script in a subprocess and return its frequencies.
+
+    Parameters
+    ----------
+    script : str or Path
+        The script written by :func:`export_opensees`.
+    python : str, optional
+        Interpreter that runs it (with openseespy installed); default the current one.
+    timeout : float
+        Time limit [s].
+
+    Returns
+    -------
+    ndarray
+        Natural frequencies [Hz] in mode order.
 
     Raises
     ------
     RuntimeError
-        If the script fails or prints no frequencies (the message carries its stderr tail).
+        If the script fails or prints no frequencies (the message carries its stderr tail),
+        or prints non-finite ones.
+    subprocess.TimeoutExpired
+        If the script runs longer than ``timeout``.
     """
     proc = subprocess.run([python or sys.executable, str(script)], capture_output=True,
                           text=True, timeout=timeout, check=False)

@@ -29,14 +29,53 @@ from .newmark import newmark_kernel
 
 
 def thin_plate_fit(n_lags: int = 3):
-    """Roger fit of the thin plate's derivatives over K = 0.02..6 (Theodorsen)."""
+    """Roger fit of the thin plate's flutter derivatives over K = 0.02..6 (80 log-spaced K).
+
+    Parameters
+    ----------
+    n_lags : int
+        Aerodynamic lag states of the fit (``bridge.self_excited_lags``).
+
+    Returns
+    -------
+    RationalFit
+        The fit, its lags optimised (relative weighting).
+
+    References
+    ----------
+    Thesis 6.8 (the deck's derivatives taken as the thin plate's, Theodorsen 1935) and
+    2.3.1.3 (equations 2.9-2.11); Roger (1977).
+    """
     K = np.geomspace(0.02, 6.0, 80)
     d = thin_plate_derivatives(K)
     return fit_rational(K, d.H, d.A, n_lags=n_lags)
 
 
 def derivatives_fit(rows, n_lags: int = 3):
-    """Roger fit of a table of measured derivatives, rows (K, H1*..H4*, A1*..A4*)."""
+    """Roger fit of a table of measured flutter derivatives.
+
+    Parameters
+    ----------
+    rows : array_like (n, 9)
+        Rows (K = B omega / U [-], H1*..H4*, A1*..A4* [-]) in Scanlan's convention
+        (``bridge.flutter_derivatives``).
+    n_lags : int
+        Aerodynamic lag states of the fit.
+
+    Returns
+    -------
+    RationalFit
+        The fit, its lags optimised (relative weighting).
+
+    Raises
+    ------
+    ValueError
+        On a non-positive K or too few rows for the lags (:func:`~crosswind_cli.bridge.flutter.fit_rational`).
+
+    References
+    ----------
+    Thesis 2.3.1.3, equations 2.6 and 2.9-2.11; Roger (1977).
+    """
     table = np.asarray(rows, dtype=float)
     return fit_rational(table[:, 0], table[:, 1:5].T, table[:, 5:9].T, n_lags=n_lags)
 
@@ -45,10 +84,15 @@ def modal_aero_matrices(deck_shapes: np.ndarray, trib: np.ndarray, fit, U: float
                         side: float):
     """Generalised aeroelastic matrices of the first N modes.
 
+    The physical matrices of :meth:`~crosswind_cli.bridge.flutter.RationalFit.physical_matrices`
+    per metre of deck, on u = (h, alpha) = (-u_z, -side r_x) at each node, lumped over the
+    tributary lengths and projected on the modes: X_g = sum_n trib_n psi_n^T X psi_n.
+
     Parameters
     ----------
     deck_shapes : ndarray (N, n_deck, 6)
-        Deck-spine mode shapes (mass-normalised).
+        Deck-spine mode shapes (mass-normalised): ux, uy, uz [m], rx, ry, rz [rad] per unit
+        modal coordinate.
     trib : ndarray (n_deck,)
         Tributary lengths [m].
     fit : RationalFit
@@ -61,8 +105,17 @@ def modal_aero_matrices(deck_shapes: np.ndarray, trib: np.ndarray, fit, U: float
     Returns
     -------
     K_g, C_g, M_g : ndarray (N, N)
+        Generalised aeroelastic stiffness [1/s^2], damping [1/s] and mass [-] per unit modal
+        mass (to be subtracted from Omega^2, 2 xi Omega and I).
     E_g : ndarray (n_lags, N, N)
-    lam : ndarray (n_lags,) [1/s]
+        Generalised lag-state matrices [1/s^2].
+    lam : ndarray (n_lags,)
+        Lag rates d_l U / B [1/s].
+
+    References
+    ----------
+    Thesis 6.4.3, equation 6.24 (self-excited loads as convolution integrals), and 2.3.1.3,
+    equations 2.6 and 2.9-2.11; Scanlan and Tomko (1971); Roger (1977).
     """
     pm = fit.physical_matrices(U, B, rho)
     # u_i = (h, alpha) = S (u_z, r_x) at node i
@@ -82,9 +135,31 @@ def modal_aero_matrices(deck_shapes: np.ndarray, trib: np.ndarray, fit, U: float
 def aeroelastic_newmark(omega, xi, K_g, C_g, M_g, E_g, lam, f, dt, q0, v0, beta, gamma):
     """Newmark-beta of the coupled modal aeroelastic system with lag states (module text),
     in the shared Newmark kernel; the effective stiffness (with the lag states' implicit
-    part) is LU-factorised once.
+    part) is LU-factorised once. The lag states start at zero.
 
-    Returns q, v, a : ndarray (n_steps, N).
+    Parameters
+    ----------
+    omega, xi : ndarray (N,)
+        Circular natural frequencies [rad/s] and damping ratios [-].
+    K_g, C_g, M_g, E_g, lam : ndarray
+        Generalised aeroelastic matrices and lag rates [1/s] (:func:`modal_aero_matrices`).
+    f : ndarray (n_steps, N)
+        Modal forces per unit modal mass at t_s = s dt [unit of q / s^2].
+    dt : float
+        Time step [s].
+    q0, v0 : ndarray (N,)
+        Initial modal displacements [unit of q] and velocities [unit of q / s].
+    beta, gamma : float
+        Newmark parameters [-].
+
+    Returns
+    -------
+    q, v, a : ndarray (n_steps, N)
+        Modal displacements, velocities and accelerations.
+
+    References
+    ----------
+    Thesis 6.4.3 and 6.7; Newmark (1959).
     """
     system = ModalSystem(np.asarray(omega, dtype=float), np.asarray(xi, dtype=float),
                          np.eye(len(omega)) - M_g, np.diag(2.0 * xi * omega) - C_g, np.diag(omega**2) - K_g,

@@ -1,16 +1,21 @@
 """Bridges users bring: an FE model in YAML, or modes from their own FE software (CSV or
 HDF5). Formats in docs/bridges.md. Errors are ConfigErrors naming the file and the problem.
+
+This module only reads and writes files; it imports nothing of
+:mod:`crosswind_cli.bridge.modes`, which builds the modes from what is read here and types
+them (one weighting of the energy shares for both kinds of file).
 """
 
 from __future__ import annotations
 
 import csv
 from pathlib import Path
+from typing import NamedTuple
 
 import numpy as np
 import yaml
 
-from ..config.loading import ConfigError
+from ..errors import ConfigError
 from .generator import BridgeLayout
 
 
@@ -24,8 +29,42 @@ def _resolve(path: str, base_dir) -> Path:
 
 
 def read_fe_file(cfg, base_dir=None) -> tuple[BridgeLayout, float]:
-    """An FE model from YAML: nodes, beam/bar sections and elements, supports, rigid links,
-    deck nodes and deck width."""
+    """A user's FE model of a bridge from YAML (format in docs/bridges.md).
+
+    Reads nodes, beam and bar sections and elements, the cables' dead-load tensions,
+    supports, rigid links, the deck-spine nodes, the nodes flagged as tower (``tower_nodes``,
+    optional) and the deck width. The deck's section is that of the first beam at the deck's
+    first node; the towers' is found from the beams between tower nodes when the modes are
+    typed (:func:`crosswind_cli.bridge.modes.tower_section`), so no section index is
+    assumed for either.
+
+    Parameters
+    ----------
+    cfg : FEFileBridge
+        The config's ``bridge.model`` (``kind: fe_file``): ``path`` of the YAML file.
+    base_dir : str or path-like, optional
+        Folder a relative ``cfg.path`` is resolved against (the config file's folder).
+
+    Returns
+    -------
+    layout : BridgeLayout
+        Nodes [m], elements, sections (E, G [Pa], A [m^2], Iy, Iz, J [m^4], rho_A [kg/m],
+        rho_J [kg m^2/m]), cables (E [Pa], A [m^2], rho_A [kg/m], tension [N]), supports,
+        rigid links, deck and tower nodes; ``info`` holds ``source`` and ``deck_section``.
+    deck_width : float
+        Deck width B for the deck's wind loads [m] (34 m if the file gives none).
+
+    Raises
+    ------
+    ConfigError
+        If the file is missing, is not YAML, lacks a key, or its deck nodes are fewer than
+        two or not in increasing X.
+
+    References
+    ----------
+    Thesis 6.3 (spatial beam elements for deck, towers and piers, bar elements for the
+    cables).
+    """
     p = _resolve(cfg.path, base_dir)
     try:
         data = yaml.safe_load(p.read_text(encoding="utf-8"))
@@ -74,10 +113,57 @@ def read_fe_file(cfg, base_dir=None) -> tuple[BridgeLayout, float]:
     return layout, width
 
 
-def read_modes_file(cfg, n_modes: int, base_dir=None):
-    """Modes from CSV (long format) or HDF5 (cw's own modes-file layout)."""
-    from .modes import BridgeModes
+class ModesFileData(NamedTuple):
+    """The modes a user's modes file holds, lowest first.
 
+    Attributes
+    ----------
+    frequencies_hz : numpy.ndarray, shape (n_modes,)
+        Natural frequencies [Hz], increasing.
+    deck_x : numpy.ndarray, shape (n_deck,)
+        Positions of the deck-spine points along the bridge, increasing [m].
+    deck_shapes : numpy.ndarray, shape (n_modes, n_deck, 6)
+        Mass-normalised deck shapes ux, uy, uz [m], rx, ry, rz [rad] per unit modal
+        coordinate; the components the file does not give (ry, rz always; ux in CSV) are 0.
+    """
+
+    frequencies_hz: np.ndarray
+    deck_x: np.ndarray
+    deck_shapes: np.ndarray
+
+
+def read_modes_file(cfg, n_modes: int, base_dir=None) -> ModesFileData:
+    """Modes from a user's CSV (long format) or HDF5 (cw's own modes-file layout) file.
+
+    Only reads: the modes' types and energy shares are found by
+    :func:`crosswind_cli.bridge.modes.bridge_modes`, with the same weighting as for an FE
+    model.
+
+    Parameters
+    ----------
+    cfg : ModesFileBridge
+        The config's ``bridge.model`` (``kind: modes_file``): ``path`` of the file.
+    n_modes : int
+        Modes wanted [-]; the lowest ``n_modes`` (at most all the file holds) are kept.
+    base_dir : str or path-like, optional
+        Folder a relative ``cfg.path`` is resolved against (the config file's folder).
+
+    Returns
+    -------
+    ModesFileData
+        Frequencies [Hz] in increasing order, deck positions [m] and deck shapes
+        [m, rad per unit modal coordinate].
+
+    Raises
+    ------
+    ConfigError
+        If the file is missing or lacks a column or dataset (format in docs/bridges.md).
+
+    References
+    ----------
+    Thesis 6.3 and 6.8 (the bridge's modes and the deck's lateral, vertical and torsional
+    motion that the vehicle and the wind loads see).
+    """
     p = _resolve(cfg.path, base_dir)
     try:
         if p.suffix.lower() in (".h5", ".hdf5"):
@@ -110,24 +196,33 @@ def read_modes_file(cfg, n_modes: int, base_dir=None):
     for k, c in ((0, "longitudinal"), (1, "lateral"), (2, "vertical"), (3, "torsion")):
         if comps.get(c) is not None:
             shapes[:, :, k] = comps[c][order]
-    half = 0.5 * cfg.deck_width
-    shares = []
-    for i in range(n):
-        e = {"longitudinal": float(np.sum(shapes[i, :, 0] ** 2)), "lateral": float(np.sum(shapes[i, :, 1] ** 2)),
-             "vertical": float(np.sum(shapes[i, :, 2] ** 2)), "torsion": float(np.sum((half * shapes[i, :, 3]) ** 2)),
-             "tower": 0.0, "cable": 0.0}
-        total = sum(e.values()) or 1.0
-        shares.append({k: v / total for k, v in e.items()})
-    from .modes import classify
-
-    return BridgeModes(frequencies_hz=freqs[order], shapes=None, types=[classify(s) for s in shares], shares=shares,
-                       layout=None, dof_map=None, K=None, M=None, deck_width=cfg.deck_width, deck_x_given=x,
-                       deck_shapes_given=shapes)
+    return ModesFileData(frequencies_hz=freqs[order], deck_x=x, deck_shapes=shapes)
 
 
 def write_fe_yaml(layout: BridgeLayout, deck_width: float, path) -> None:
-    """Write a layout in the FE-file format (e.g. the generated bridge, as a starting point)."""
-    from ..results.textfiles import write_text_atomic
+    """Write a layout in the FE-file format that :func:`read_fe_file` reads.
+
+    E.g. the generated bridge, as a starting point for a user's own model. Written
+    atomically (nothing partial is left at ``path``); section names are not written.
+
+    Parameters
+    ----------
+    layout : BridgeLayout
+        The bridge's layout (SI units, as :func:`read_fe_file` returns it).
+    deck_width : float
+        Deck width B [m].
+    path : str or path-like
+        The YAML file to write.
+
+    Returns
+    -------
+    None
+
+    References
+    ----------
+    Thesis 6.3 (the FE model of the cable-stayed bridge); docs/bridges.md (the format).
+    """
+    from ..atomic import write_text_atomic
 
     doc = {
         "deck_width": float(deck_width),

@@ -18,8 +18,8 @@ from typing import Annotated
 
 import typer
 
-from .. import __version__
-from ..config.loading import ConfigError, OutputError, SimulationError
+from ..errors import ConfigError, OutputError, SimulationError
+from ..version import __version__
 
 app = typer.Typer(
     name="cw",
@@ -130,37 +130,24 @@ def _naming(config: Path):
 
 
 def _load(config: Path, overrides: list[str] | None):
-    from ..config.loading import load_case
+    """The case of a config file with its ``--set`` overrides."""
+    from ..case import Case
 
-    return load_case(config, overrides or [])
+    return Case.from_file(config, overrides or [])
 
 
 @app.command()
 @user_errors
 def validate(config: ConfigArg, set_: SetOption = None) -> None:
     """Check a config; print 'ok' or the problems (exit code 2)."""
-    from ..sweep.studies import plan_sweep
-
-    case, raw = _load(config, set_)
-    if case.vehicle is not None:
-        from ..vehicle.simulate import check_time_step
-
-        check_time_step(case, where=str(config))
-    kind = case.sweep.kind if case.sweep else "no sweep"
-    if case.sweep is not None:
-        points = plan_sweep(case, raw, str(config), config.parent)
-        kind += f", {len(points)} points to start from"
-    typer.echo(f"{config}: ok ({kind})")
+    typer.echo(f"{config}: ok ({_load(config, set_).check()})")
 
 
 @config_app.command("show")
 @user_errors
 def config_show(config: ConfigArg, set_: SetOption = None) -> None:
     """Print the fully resolved config (defaults filled, presets inlined) as YAML."""
-    from ..config.loading import resolved_yaml
-
-    case, raw = _load(config, set_)
-    typer.echo(resolved_yaml(case), nl=False)
+    typer.echo(_load(config, set_).resolved_yaml, nl=False)
 
 
 @app.command()
@@ -172,7 +159,7 @@ def schema(output: Annotated[Path | None, typer.Option("-o", "--output", help="W
     text = json_schema_text()
     if output:
         _check_output(output)
-        from ..results.textfiles import write_text_atomic
+        from ..atomic import write_text_atomic
 
         write_text_atomic(output, text + "\n")
     else:
@@ -187,63 +174,18 @@ def run(
     set_: SetOption = None,
 ) -> None:
     """Run one simulation and write its full time histories."""
-    from ..assessment.safety import CRITERIA
-    from ..config.loading import config_sha256, resolved_yaml
-    from ..results.files import write_run
-    from ..simulation import simulate
+    from ..presentation.text import run_summary
 
-    case, raw = _load(config, set_)
-    _check_output(output, _config_inputs(config, raw))
-    if case.vehicle is None:
-        from ..bridge.buffeting import simulate_bridge
-        from ..results.files import write_bridge_run
-
-        with _naming(config):
-            bridge_run = simulate_bridge(case, base_dir=config.parent)
-        text = resolved_yaml(case)
-        write_bridge_run(output, bridge_run, text, config_sha256(text), case.seed)
-        rms = bridge_run.rms()
-        typer.echo(f"wrote {output}")
-        typer.echo(f"bridge alone, {bridge_run.t[-1]:g} s: r.m.s. midspan lateral {rms['midspan_lateral']:.4g} m, "
-                   f"vertical {rms['midspan_vertical']:.4g} m, torsion {rms['midspan_torsion']:.4g} rad")
-        return
-    with _naming(config):
-        result = simulate(case, base_dir=config.parent)
-    m = result.metrics
-    if m.status == "failed_numerics":
+    case = _load(config, set_)
+    _check_output(output, _config_inputs(config, case.raw))
+    result = case.simulate()
+    if result.vehicle is not None and result.status == "failed_numerics":
         raise SimulationError(
-            f"the state became non-finite after t = {m.end_time:.4g} s (a numerical failure, not an accident); "
-            "no verdict; nothing written")
-    text = resolved_yaml(case)
-    write_run(output, result, text, config_sha256(text))
+            f"the state became non-finite after t = {result.metrics.end_time:.4g} s (a numerical failure, not an "
+            "accident); no verdict; nothing written")
+    case.write(result, output)
     typer.echo(f"wrote {output}")
-    if result.bridge is not None:
-        import numpy as np
-
-        b = result.bridge
-        on = result.history["t"][result.history["vehicle_on_deck"]]
-        if on.size:
-            typer.echo(f"on the deck {on[0]:.3f}-{on[-1]:.3f} s; vehicle-bridge iterations per step: "
-                       f"mean {result.iterations.mean():.2f}, max {int(result.iterations.max())}")
-        typer.echo(f"midspan: max|lateral| {np.max(np.abs(b.midspan_lateral)):.4g} m, "
-                   f"max|vertical| {np.max(np.abs(b.midspan_vertical)):.4g} m, "
-                   f"max|torsion| {np.max(np.abs(b.midspan_torsion)):.4g} rad")
-    if m.status == "lost_before_window":
-        typer.echo(f"status lost_before_window: the vehicle left its lane (or rolled over) at t = {m.time_lost:.3f} s, "
-                   "before the assessment window; no verdict (they would not measure the gust or the tower)")
-        return
-    typer.echo(
-        f"window {result.window[0]:g}-{result.window[1]:g} s: max|LTR_v| {m.max_abs_ltr_v:.3f}, "
-        f"max|LTR_f| {m.max_abs_ltr_f:.3f}, max|LTR_r| {m.max_abs_ltr_r:.3f}, "
-        f"course deviation {m.max_lateral:.3f} m ({case.assessment.deviation_reference.replace('_', ' ')}), "
-        f"lane offset {m.max_lane_offset:.3f} m, max|yaw| {m.max_abs_yaw:.4f} rad"
-    )
-    if m.status != "ok":
-        what = {"rolled_over": "the vehicle rolled over (past the tipping angle); the run ends there",
-                "left_lane": "the vehicle left its lane"}[m.status]
-        typer.echo(f"status {m.status}: {what} at t = {m.time_lost:.3f} s")
-    verdicts = [c for c in CRITERIA if m.failed(c)]
-    typer.echo("accidents: " + (", ".join(verdicts) if verdicts else "none"))
+    typer.echo(run_summary(result, case.config))
 
 
 class _Progress:
@@ -351,11 +293,8 @@ def sweep(
                                                         "dask-jobqueue and `dask scheduler` write it.")] = None,
 ) -> None:
     """Run the study the config's `sweep:` section describes (grid, critical or fragility)."""
-    from ..config.loading import config_sha256, resolved_yaml
-    from ..results.files import write_sweep
-    from ..results.show import sweep_table
+    from ..presentation.tables import sweep_table
     from ..sweep.execution import BACKENDS, Journal
-    from ..sweep.studies import run_sweep
 
     if backend not in BACKENDS:
         raise ConfigError(f"--backend: must be one of {', '.join(BACKENDS)}, got {backend!r}")
@@ -365,22 +304,20 @@ def sweep(
         raise ConfigError("--backend dask needs --scheduler ADDRESS or --scheduler-file FILE")
     shard_ix = parse_shard(shard)
     jobs = check_jobs(jobs)
-    case, raw = _load(config, set_)
+    case = _load(config, set_)
     if output is None:
         output = Path("results") / f"{config.stem}.h5"
-    _check_output(output, _config_inputs(config, raw))
+    _check_output(output, _config_inputs(config, case.raw))
     if resume and fresh:
         raise ConfigError("--resume and --fresh: give one of them")
-    from ..results.textfiles import check_writable
+    from ..atomic import check_writable
 
     check_writable(output)  # before hours of computing, not after
-    text = resolved_yaml(case)
-    sha = config_sha256(text)
-    journal = Journal(output.with_name(output.name + ".journal"), sha, resume, fresh=fresh)
+    journal = Journal(output.with_name(output.name + ".journal"), case.sha256, resume, fresh=fresh)
     if fresh and (n_old := journal.start_fresh()):
         typer.echo(f"--fresh: discarded the journal {journal.path} ({n_old} points)", err=True)
     if resume:
-        from ..results.textfiles import stale_temporaries
+        from ..atomic import stale_temporaries
 
         if not journal.found:
             typer.echo(f"--resume: no journal at {journal.path}; every point is computed", err=True)
@@ -395,11 +332,10 @@ def sweep(
     try:
         if backend == "dask":
             client = _dask_client(scheduler, scheduler_file)
-        with _naming(config):
-            outcome = run_sweep(case, raw, str(config), config.parent, jobs=jobs, progress=bar,
-                                on_total=bar.set_total, backend=backend, journal=journal, shard=shard_ix)
+        outcome = case.sweep(jobs=jobs, progress=bar, on_total=bar.set_total, backend=backend, journal=journal,
+                             shard=shard_ix)
         try:
-            write_sweep(output, outcome, text, sha)
+            case.write(outcome, output)
         except OutputError as exc:
             raise OutputError(f"{exc}. The {journal.recorded} computed points are kept in {journal.path}: run the "
                               "same command with --resume once the output can be written") from None
@@ -462,18 +398,13 @@ def wind(
     set_: SetOption = None,
 ) -> None:
     """Generate the turbulent wind field a run of CONFIG drives through (wind.turbulence)."""
-    from ..config.loading import config_sha256, resolved_yaml
-    from ..results.files import write_wind
-    from ..vehicle.simulate import wind_field_for
-
-    case, raw = _load(config, set_)
-    if case.wind.turbulence is None:
+    case = _load(config, set_)
+    if case.config.wind.turbulence is None:
         raise ConfigError(f"{config}: wind.turbulence: null; this config has no turbulent wind to generate")
-    _check_output(output, _config_inputs(config, raw))
+    _check_output(output, _config_inputs(config, case.raw))
     with _naming(config):
-        fld = wind_field_for(case, case.seed)
-    text = resolved_yaml(case)
-    write_wind(output, fld, text, config_sha256(text), case.seed)
+        fld = case.wind_field()
+    case.write(fld, output)
     typer.echo(f"wrote {output}: {fld.u.shape[0]} points x {fld.u.shape[1]} times, "
                f"u* = {fld.u_star:.3f} m/s, std u = {fld.u.std():.3f} m/s, std w = {fld.w.std():.3f} m/s")
 
@@ -486,15 +417,10 @@ def road(
     set_: SetOption = None,
 ) -> None:
     """Generate the road roughness a run of CONFIG drives on."""
-    from ..config.loading import config_sha256, resolved_yaml
-    from ..results.files import write_road
-    from ..vehicle.simulate import road_for
-
-    case, raw = _load(config, set_)
-    _check_output(output, _config_inputs(config, raw))
-    grid = road_for(case, case.seed)
-    text = resolved_yaml(case)
-    write_road(output, grid, text, config_sha256(text), case.seed)
+    case = _load(config, set_)
+    _check_output(output, _config_inputs(config, case.raw))
+    grid = case.road()
+    case.write(grid, output)
     typer.echo(f"wrote {output}: {grid.ny} lines x {grid.nx} points, std z = {1000 * grid.z.std():.2f} mm")
 
 
@@ -505,7 +431,7 @@ def show(
     as_json: Annotated[bool, typer.Option("--json", help="Machine-readable JSON.")] = False,
 ) -> None:
     """Print what a results file holds: provenance and tables."""
-    from ..results.show import load_for_show, show_json, show_text
+    from ..presentation.show import load_for_show, show_json, show_text
 
     data = load_for_show(file)
     typer.echo(show_json(data) if as_json else show_text(data), nl=not as_json)
@@ -536,20 +462,15 @@ def bridge_modes_cmd(
     set_: SetOption = None,
 ) -> None:
     """Natural frequencies and mode shapes of the config's bridge."""
-    from ..bridge.modes import bridge_modes
-    from ..config.loading import config_sha256, resolved_yaml
-    from ..results.files import write_modes
-
-    case, raw = _load(config, set_)
-    if case.bridge is None:
+    case = _load(config, set_)
+    if case.config.bridge is None:
         raise ConfigError(f"{config}: bridge: null; this config has no bridge")
     if count is not None and count < 1:
         raise ConfigError(f"--count: must be at least 1, got {count}")
-    _check_output(output, _config_inputs(config, raw))
+    _check_output(output, _config_inputs(config, case.raw))
     with _naming(config):
-        modes = bridge_modes(case.bridge, count, base_dir=config.parent)
-    text = resolved_yaml(case)
-    write_modes(output, modes, text, config_sha256(text))
+        modes = case.bridge_modes(count)
+    case.write(modes, output)
     rows = [{"index": i + 1, "frequency_hz": float(f), "type": t}
             for i, (f, t) in enumerate(zip(modes.frequencies_hz, modes.types, strict=True))]
     if as_json:
@@ -557,7 +478,7 @@ def bridge_modes_cmd(
 
         typer.echo(json.dumps(rows, indent=1))
         return
-    from ..results.show import format_table
+    from ..presentation.tables import format_table
 
     typer.echo(format_table(["mode", "frequency [Hz]", "type"], [[r["index"], r["frequency_hz"], r["type"]] for r in rows]))
     typer.echo(f"wrote {output}")
@@ -578,28 +499,26 @@ def bridge_export_cmd(
     from ..bridge.modes import fe_model
     from ..bridge.opensees import POLAR_MASS, export_opensees
     from ..bridge.user_files import read_fe_file
-    from ..config.loading import config_sha256, resolved_yaml
 
     if format_ != "opensees":
         raise ConfigError(f"--format: unknown format {format_!r}; known: opensees")
     if polar not in POLAR_MASS:
         raise ConfigError(f"--polar: must be one of {', '.join(POLAR_MASS)}, got {polar!r}")
-    case, raw = _load(config, set_)
+    spec = _load(config, set_)
+    case = spec.config
     if case.bridge is None:
         raise ConfigError(f"{config}: bridge: null; this config has no bridge")
     if case.bridge.model.kind == "modes_file":
         raise ConfigError(f"{config}: bridge.model: a modes_file bridge has no FE model to export")
-    _check_output(output, _config_inputs(config, raw))
+    _check_output(output, _config_inputs(config, spec.raw))
     with _naming(config):
         if case.bridge.model.kind == "fe_file":
             layout, _ = read_fe_file(case.bridge.model, config.parent)
         else:
             layout = cable_stayed_layout(case.bridge.model)
         model = fe_model(layout)
-    text = resolved_yaml(case)
     try:
-        export_opensees(model, output, n_modes=count, polar=polar,
-                        title=f"{config} (config sha256 {config_sha256(text)})")
+        export_opensees(model, output, n_modes=count, polar=polar, title=f"{config} (config sha256 {spec.sha256})")
     except ValueError as exc:
         raise ConfigError(f"--count: {exc}") from None
     if case.bridge.lumped_mass:
@@ -662,9 +581,9 @@ def aero_fit(
     import yaml
 
     from ..aerodynamics.fitting import TableError, fit_cubic_table, fit_gaussian_table, plot_fit
+    from ..atomic import write_text_atomic
     from ..config.models import CoefficientSet
     from ..config.towers import ShieldingSet
-    from ..results.textfiles import write_text_atomic
 
     if model not in ("cubic", "gaussian"):
         raise ConfigError(f"--model: must be cubic or gaussian, got {model!r}")

@@ -1,4 +1,5 @@
-"""The one strict pydantic base every configuration model derives from.
+"""The one strict pydantic base every configuration model derives from (no thesis section of
+its own: the models of thesis chapters 4, 6 and 8 derive from it).
 
 Unknown keys are errors (``extra="forbid"``), assignments are validated, NaN and infinite
 numbers are refused, and every field must carry a description stating its unit.
@@ -25,7 +26,18 @@ class StrictModel(BaseModel):
 
 
 def models_in(annotation: Any) -> list[type[BaseModel]]:
-    """The pydantic model classes inside a field annotation (unions, Optional, Annotated)."""
+    """The pydantic model classes inside a field annotation (unions, Optional, Annotated).
+
+    Parameters
+    ----------
+    annotation : Any
+        A field's type annotation.
+
+    Returns
+    -------
+    list of type
+        The ``BaseModel`` subclasses found, depth first; empty for a plain type.
+    """
     out: list[type[BaseModel]] = []
     stack = [annotation]
     while stack:

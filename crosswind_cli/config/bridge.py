@@ -45,7 +45,8 @@ class DeckSection(StrictModel):
 
 
 class CableLayout(StrictModel):
-    """Stay cables in two planes, semi-fan (thesis 5.2)."""
+    """Stay cables in two planes, semi-fan, as bar elements (thesis 6.3; the thesis does not give
+    the layout, docs/assumptions.md)."""
 
     spacing_on_deck: float = Field(16.0, gt=2, le=50, description="Distance between cable anchors along the deck [m].")
     first_from_tower: float = Field(20.0, gt=0, le=100, description="Distance of the first anchor from the tower [m].")
@@ -78,7 +79,7 @@ class TowerSection(StrictModel):
 
 
 class CableStayedBridge(StrictModel):
-    """The thesis's two-tower cable-stayed bridge, generated parametrically."""
+    """The thesis's two-tower cable-stayed bridge, generated parametrically (thesis 6.3, 6.8)."""
 
     kind: Literal["cable_stayed"] = Field("cable_stayed", description="Bridge model tag [-].")
     side_span: float = Field(344.0, gt=10, le=2000, description="Each side span [m] (thesis 8.6).")
@@ -94,7 +95,8 @@ class CableStayedBridge(StrictModel):
 
 
 class FEFileBridge(StrictModel):
-    """A bridge the user brings as a finite-element model in YAML (format: docs/bridges.md)."""
+    """A bridge the user brings as a finite-element model in YAML (format: docs/bridges.md), in
+    place of the generated model of thesis 6.3."""
 
     kind: Literal["fe_file"] = Field("fe_file", description="Bridge model tag [-].")
     path: str = Field(..., description="YAML file of nodes, elements, sections, supports and deck nodes [-].")
@@ -102,7 +104,8 @@ class FEFileBridge(StrictModel):
 
 class ModesFileBridge(StrictModel):
     """A bridge the user brings as its modes: frequencies and mass-normalised deck mode shapes
-    from their own FE software, as CSV or HDF5 (format: docs/bridges.md)."""
+    from their own FE software, as CSV or HDF5 (format: docs/bridges.md), for the modal
+    superposition of thesis 6.7."""
 
     kind: Literal["modes_file"] = Field("modes_file", description="Bridge model tag [-].")
     path: str = Field(..., description="CSV or HDF5 file of the modes [-].")
@@ -110,7 +113,8 @@ class ModesFileBridge(StrictModel):
 
 
 class DeckCoefficients(StrictModel):
-    """Static coefficients of the pure deck against the angle of attack (thesis 6.15, Figure 6.8).
+    """Static coefficients of the pure deck against the angle of attack (thesis 6.4.1, equation
+    6.15, Figure 6.8).
 
     Forces per metre 0.5 rho U^2 B C_D and 0.5 rho U^2 B C_L, moment 0.5 rho U^2 B^2 C_M, all on
     the deck width B. The default is typical of streamlined steel boxes with fairings (B/D about
@@ -140,7 +144,7 @@ class DeckCoefficients(StrictModel):
 
 
 class BridgeDamping(StrictModel):
-    """Rayleigh damping from two modes (thesis 6.12, 6.13, 6.8: modes 1 and 2, 1 %)."""
+    """Rayleigh damping from two modes (thesis 6.3, equations 6.12-6.13; 6.8: modes 1 and 2, 1 %)."""
 
     mode_i: int = Field(1, ge=1, le=1000, description="First mode of the pair (1-based) [-].")
     mode_j: int = Field(2, ge=1, le=1000, description="Second mode of the pair (1-based) [-].")
@@ -191,7 +195,7 @@ class CrossingConfig(StrictModel):
 
 
 class BridgeConfig(StrictModel):
-    """The bridge a vehicle crosses."""
+    """The bridge a vehicle crosses, or that stands alone under wind (thesis 6.3, 6.4, 6.7)."""
 
     crossing: CrossingConfig = Field(
         default_factory=CrossingConfig, description="The vehicle's crossing (units per key)."

@@ -1,4 +1,5 @@
-"""Reading a case config: YAML file, ``--set`` overrides, validation, friendly errors.
+"""Reading a case config: YAML file, ``--set`` overrides, validation, friendly errors (no
+thesis section of its own: the inputs of the models of thesis chapters 4, 6 and 8).
 
 Every problem becomes a :class:`ConfigError` whose message names the file, the key path
 and the problem, e.g. ``configs/ground.yaml: vehicle.speed: Input should be greater than 0``.
@@ -15,23 +16,9 @@ from typing import Any
 import yaml
 from pydantic import BaseModel, ValidationError
 
+from ..errors import ConfigError
 from .base import models_in
 from .models import CaseConfig
-
-
-class ConfigError(Exception):
-    """Bad user input (config file, override, sweep key). The CLI exits with code 2."""
-
-
-class OutputError(Exception):
-    """An output that could not be written (disk full, read-only file system, no permission).
-    The CLI exits with code 4; nothing partial is left at the output path, and a sweep keeps
-    its journal so that ``--resume`` completes it."""
-
-
-class SimulationError(RuntimeError):
-    """A valid run that could not be completed (e.g. the vehicle-bridge iteration did not
-    converge). The CLI exits with code 3 and writes no output."""
 
 
 def _format_loc(loc: Sequence[Any]) -> str:
@@ -51,7 +38,21 @@ def _format_loc(loc: Sequence[Any]) -> str:
 
 
 def format_validation_error(exc: ValidationError, where: str) -> str:
-    """One line per problem: ``where: key.path: message (got value)``."""
+    """A pydantic validation error as readable lines.
+
+    Parameters
+    ----------
+    exc : pydantic.ValidationError
+        The error.
+    where : str
+        What was validated (the file), the first part of each line.
+
+    Returns
+    -------
+    str
+        One line per problem, ``where: key.path: message (got value)``; a union's branches
+        repeating a key give one line.
+    """
     lines = []
     seen = set()
     for err in exc.errors():
@@ -99,7 +100,24 @@ class _UniqueKeyLoader(yaml.SafeLoader):
 
 
 def read_yaml_mapping(path: Path | str) -> dict[str, Any]:
-    """Read a YAML file that must hold a mapping; raise ConfigError naming the file."""
+    """Read a YAML file that must hold a mapping.
+
+    Parameters
+    ----------
+    path : str or Path
+        The file.
+
+    Returns
+    -------
+    dict
+        Its top-level mapping.
+
+    Raises
+    ------
+    ConfigError
+        If the file is missing, a folder, unreadable, empty, malformed YAML, gives a key
+        twice in one mapping, or does not hold a mapping (the message names the file).
+    """
     path = Path(path)
     if not path.exists():
         raise ConfigError(f"{path}: file not found")
@@ -129,7 +147,26 @@ def read_yaml_mapping(path: Path | str) -> dict[str, Any]:
 
 
 def parse_override(text: str) -> tuple[str, Any]:
-    """Split ``dotted.path=value``; the value is read as YAML (numbers, lists, null...)."""
+    """Split a ``--set`` override ``dotted.path=value``.
+
+    Parameters
+    ----------
+    text : str
+        The override.
+
+    Returns
+    -------
+    key : str
+        The dotted key path.
+    value : Any
+        The value read as YAML (numbers, lists, null...); an empty value is None, text that
+        is not YAML is kept as the string.
+
+    Raises
+    ------
+    ConfigError
+        Without ``=`` or with an empty key path (or part of one).
+    """
     if "=" not in text:
         raise ConfigError("expected dotted.path=value")
     key, raw = text.split("=", 1)
@@ -144,7 +181,17 @@ def parse_override(text: str) -> tuple[str, Any]:
 
 
 def set_dotted(data: dict[str, Any], path: str, value: Any) -> None:
-    """Set ``data[a][b][c] = value`` for path ``a.b.c``, creating mappings as needed."""
+    """Set ``data[a][b][c] = value`` for path ``a.b.c``, creating mappings as needed.
+
+    Parameters
+    ----------
+    data : dict
+        The mapping, changed in place (a non-mapping on the way is replaced by one).
+    path : str
+        Dotted key path.
+    value : Any
+        The value.
+    """
     parts = path.split(".")
     node = data
     for i, part in enumerate(parts[:-1]):
@@ -158,6 +205,25 @@ def set_dotted(data: dict[str, Any], path: str, value: Any) -> None:
 
 
 def get_dotted(data: dict[str, Any], path: str) -> Any:
+    """The value at a dotted key path ``a.b.c``: ``data[a][b][c]``.
+
+    Parameters
+    ----------
+    data : dict
+        The mapping.
+    path : str
+        Dotted key path.
+
+    Returns
+    -------
+    Any
+        The value.
+
+    Raises
+    ------
+    KeyError, TypeError
+        If a key is missing or a node on the way is not a mapping.
+    """
     node: Any = data
     for part in path.split("."):
         node = node[part]
@@ -165,7 +231,20 @@ def get_dotted(data: dict[str, Any], path: str) -> Any:
 
 
 def check_key_path(path: str, model: type[BaseModel] = CaseConfig) -> None:
-    """Raise ConfigError unless ``path`` names a field of the config models."""
+    """Check that a dotted key path names a field of the config models.
+
+    Parameters
+    ----------
+    path : str
+        Dotted key path, e.g. 'wind.gust.speed'.
+    model : type of pydantic.BaseModel
+        The model the path starts from.
+
+    Raises
+    ------
+    ConfigError
+        If a part of the path is not a field (the message names the part and where).
+    """
     parts = path.split(".")
     candidates: list[Any] = [model]
     walked: list[str] = []
@@ -184,7 +263,27 @@ def check_key_path(path: str, model: type[BaseModel] = CaseConfig) -> None:
 
 
 def validate_case(data: dict[str, Any], where: str, base_dir: Path | None) -> CaseConfig:
-    """Validate a raw mapping into a CaseConfig, raising ConfigError with readable lines."""
+    """Validate a raw mapping into a CaseConfig.
+
+    Parameters
+    ----------
+    data : dict
+        The raw config mapping (copied; not changed).
+    where : str
+        What is validated (the file), for the messages.
+    base_dir : Path or None
+        Folder relative data paths are taken from.
+
+    Returns
+    -------
+    CaseConfig
+        The validated config.
+
+    Raises
+    ------
+    ConfigError
+        On any validation problem, one readable line each (:func:`format_validation_error`).
+    """
     try:
         return CaseConfig.model_validate(copy.deepcopy(data), context={"base_dir": base_dir})
     except ValidationError as exc:
@@ -194,10 +293,25 @@ def validate_case(data: dict[str, Any], where: str, base_dir: Path | None) -> Ca
 def load_case(path: Path | str, overrides: Iterable[str] = ()) -> tuple[CaseConfig, dict[str, Any]]:
     """Load a config file with ``--set`` overrides.
 
+    Setting a tagged union's ``kind`` to another one (``road.kind=smooth``) drops the other
+    kind's keys.
+
+    Parameters
+    ----------
+    path : str or Path
+        The config file; relative data paths are taken from its folder.
+    overrides : iterable of str
+        ``dotted.path=value`` overrides, applied in order.
+
     Returns
     -------
     (CaseConfig, dict)
         The validated config and the raw mapping (after overrides) it came from.
+
+    Raises
+    ------
+    ConfigError
+        On an unreadable file, a bad override or key path, or an invalid config.
     """
     path = Path(path)
     raw = read_yaml_mapping(path)
@@ -225,10 +339,33 @@ def load_case(path: Path | str, overrides: Iterable[str] = ()) -> tuple[CaseConf
 
 
 def resolved_yaml(case: CaseConfig) -> str:
-    """The fully resolved config (presets inlined, defaults filled) as YAML."""
+    """The fully resolved config (presets inlined, defaults filled) as YAML.
+
+    Parameters
+    ----------
+    case : CaseConfig
+        The config.
+
+    Returns
+    -------
+    str
+        YAML text, keys in the models' order (SI units).
+    """
     data = case.model_dump(mode="json")
     return yaml.safe_dump(data, sort_keys=False, default_flow_style=None, width=100)
 
 
 def config_sha256(text: str) -> str:
+    """SHA-256 of a resolved config's text (results files' ``config_sha256``).
+
+    Parameters
+    ----------
+    text : str
+        The resolved YAML (:func:`resolved_yaml`).
+
+    Returns
+    -------
+    str
+        The hexadecimal digest of its UTF-8 bytes.
+    """
     return hashlib.sha256(text.encode("utf-8")).hexdigest()

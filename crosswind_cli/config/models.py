@@ -1,4 +1,5 @@
-"""Configuration models of a cw case and of its sweep.
+"""Configuration models of a cw case (thesis chapters 4, 6 and 8) and of its sweep (4.7.2,
+8.6.4, 9.2).
 
 Every field has a default, bounds and a description stating its unit. Defaults are the
 thesis's case (chapter 4): the Table 4.2 lorry, a Class B road, the middle-skill driver
@@ -16,10 +17,11 @@ from typing import Annotated, Any, Literal
 
 from pydantic import Field, ValidationInfo, field_validator, model_validator
 
+from ..constants import CRITERIA
 from .base import StrictModel
 from .bridge import BridgeConfig
 from .towers import TowersConfig
-from .units import Speed
+from .units import Speed, from_kmh
 
 # --------------------------------------------------------------------------------------
 # Simulation
@@ -69,7 +71,7 @@ class SimulationConfig(StrictModel):
 
 
 class VehicleParameters(StrictModel):
-    """Physical parameters of the two-axle lorry (thesis Table 4.2), SI units.
+    """Physical parameters of the two-axle lorry (thesis 4.2.1, Table 4.2), SI units.
 
     Masses, suspension and tyre properties are per wheel-tyre set (four sets).
     """
@@ -122,7 +124,7 @@ class VehicleParameters(StrictModel):
 
 
 class VehicleConfig(StrictModel):
-    """The vehicle: a preset (or the user's own file) and its forward speed."""
+    """The vehicle (thesis 4.2): a preset (or the user's own file) and its forward speed."""
 
     source: str = Field(
         "two_axle_lorry",
@@ -130,7 +132,7 @@ class VehicleConfig(StrictModel):
         "file (format in docs/presets.md) [-].",
     )
     speed: Speed = Field(
-        100.0 / 3.6,
+        from_kmh(100.0),
         gt=0.0,
         le=100.0,
         description="Constant forward speed [m/s]; also accepts strings such as '100 km/h'.",
@@ -171,7 +173,7 @@ class VehicleConfig(StrictModel):
 
 
 class DriverConfig(StrictModel):
-    """Delayed proportional-derivative driver of Baker (1988), thesis equation 4.52."""
+    """Delayed proportional-derivative driver of Baker (1988), thesis 4.5, equation 4.52."""
 
     enabled: bool = Field(True, description="Whether the driver steers the front wheels [-].")
     lambda1: float = Field(0.2, ge=0, le=10, description="Gain on the lateral displacement lambda_1 [rad/m].")
@@ -252,7 +254,7 @@ class _RoughnessCommon(StrictModel):
 
 
 class SmoothRoad(StrictModel):
-    """A perfectly smooth, level road."""
+    """A perfectly smooth, level road (thesis 4.4 without roughness)."""
 
     kind: Literal["smooth"] = Field("smooth", description="Road model tag [-].")
 
@@ -293,14 +295,14 @@ class GustConfig(StrictModel):
 
 
 class KaimalSpectrum(StrictModel):
-    """Kaimal spectrum of the along-wind (here: normal to the road) fluctuation u (thesis 4.34):
+    """Kaimal spectrum of the along-wind (here: normal to the road) fluctuation u (thesis 4.3.1, eq. 4.34):
     n S(n) / u*^2 = 200 f / (1 + 50 f)^(5/3), f = n z / U(z)."""
 
     kind: Literal["kaimal"] = Field("kaimal", description="Spectrum tag [-].")
 
 
 class LumleyPanofskySpectrum(StrictModel):
-    """Lumley-Panofsky spectrum of the vertical fluctuation w (thesis 4.35)."""
+    """Lumley-Panofsky spectrum of the vertical fluctuation w (thesis 4.3.1, equation 4.35)."""
 
     kind: Literal["lumley_panofsky"] = Field("lumley_panofsky", description="Spectrum tag [-].")
     form: Literal["literature", "as_printed"] = Field(
@@ -350,8 +352,8 @@ class TurbulenceConfig(StrictModel):
 
 
 class WindConfig(StrictModel):
-    """Crosswind normal to the road: a steady mean, an optional sudden gust and optional
-    turbulence."""
+    """Crosswind normal to the road (thesis 4.3, 4.6.1): a steady mean, an optional sudden gust
+    and optional turbulence."""
 
     from_side: Literal["right", "left"] = Field(
         "right",
@@ -385,7 +387,7 @@ COEFFICIENT_NAMES: tuple[str, ...] = ("S", "L", "P", "Y", "R")
 
 
 class CoefficientSet(StrictModel):
-    """Quasi-steady aerodynamic coefficients as cubic polynomials in yaw (thesis eq. 4.42-4.43).
+    """Quasi-steady aerodynamic coefficients as cubic polynomials in yaw (thesis 4.3.3, eq. 4.42-4.43).
 
     C_i(alpha, beta) = C_i(alpha) + C_i'(alpha) beta, with C_i(alpha) = c0 + c1 alpha + c2 alpha^2
     + c3 alpha^3, alpha the yaw angle in ``yaw_unit`` and beta the incidence in radians.
@@ -472,7 +474,7 @@ class Thresholds(StrictModel):
 
 
 class AssessmentConfig(StrictModel):
-    """Where and how the safety criteria are evaluated."""
+    """Where and how the safety criteria are evaluated (thesis 4.6.1, 8.5)."""
 
     window: Literal["gust", "all", "towers"] | tuple[float, float] = Field(
         "gust",
@@ -534,7 +536,8 @@ class ComfortConfig(StrictModel):
 
 
 class ValueRange(StrictModel):
-    """An inclusive arithmetic range start, start + step, ..., stop."""
+    """An inclusive arithmetic range start, start + step, ..., stop (the swept values of the
+    parameter studies, e.g. thesis 4.7.2)."""
 
     start: float | str = Field(..., description="First value [unit of the swept key; speeds accept km/h strings].")
     stop: float | str = Field(..., description="Last value, included when on the grid [same unit].")
@@ -542,7 +545,8 @@ class ValueRange(StrictModel):
 
 
 class SweepParameter(StrictModel):
-    """One swept config key, by dotted path, with its values."""
+    """One swept config key, by dotted path, with its values (e.g. the gust speeds of thesis
+    4.7.2)."""
 
     path: str = Field(..., description="Dotted path of the config key, e.g. 'wind.gust.speed' [-].")
     values: list[Any] | None = Field(None, description="Explicit values [unit of the key].")
@@ -558,7 +562,8 @@ class SweepParameter(StrictModel):
 
 
 class GridSweep(StrictModel):
-    """Every combination (or the zip) of the swept parameters' values."""
+    """Every combination (or the zip) of the swept parameters' values (cw's own study; the
+    thesis's parameter studies, e.g. 4.7.1, vary one key at a time)."""
 
     kind: Literal["grid"] = Field("grid", description="Sweep kind tag [-].")
     parameters: list[SweepParameter] = Field(..., min_length=1, description="Swept keys and their values.")
@@ -569,13 +574,13 @@ class GridSweep(StrictModel):
     )
 
 
-Criterion = Literal["overturning", "axle_overturning", "wheel_unloading", "course_deviation", "rotation"]
-ALL_CRITERIA: tuple[str, ...] = ("overturning", "axle_overturning", "wheel_unloading", "course_deviation", "rotation")
+Criterion = Literal[CRITERIA]  # the names of constants.CRITERIA
+ALL_CRITERIA: tuple[str, ...] = CRITERIA
 
 
 class CriticalComparison(StrictModel):
     """A second critical sweep of the same outer values on a variant of the config, written
-    beside the first (e.g. the open ground against a tower passage, thesis Figure 8.28)."""
+    beside the first (e.g. the open ground against a tower passage, thesis 8.6.4, Figure 8.28)."""
 
     group: str = Field(
         "critical_ground", pattern=r"^critical_[a-z0-9_]+$",
@@ -603,7 +608,7 @@ class CriticalSweep(StrictModel):
         description="Coarse grid of vehicle speeds scanned for the first failure [m/s or km/h strings].",
     )
     resolution: Speed = Field(
-        1.0 / 3.6, gt=0, description="Bisection resolution of the accident vehicle speed [m/s; accepts '1 km/h']."
+        from_kmh(1.0), gt=0, description="Bisection resolution of the accident vehicle speed [m/s; accepts '1 km/h']."
     )
     criteria: list[Criterion] = Field(
         default_factory=lambda: list(ALL_CRITERIA), min_length=1, description="Criteria searched [-]."
@@ -666,7 +671,7 @@ class FragilitySweep(StrictModel):
         description="The wind-speed parameter the curves are drawn against [unit of the key].",
     )
     vehicle_speeds: list[Speed] = Field(
-        default_factory=lambda: [80 / 3.6], min_length=1, max_length=20,
+        default_factory=lambda: [from_kmh(80)], min_length=1, max_length=20,
         description="Vehicle speeds, one family of curves each [m/s; accepts '80 km/h'].",
     )
     realisations: int = Field(100, ge=2, le=100000, description="Turbulent realisations per wind and vehicle speed [-].")
@@ -697,7 +702,9 @@ SweepConfig = Annotated[GridSweep | CriticalSweep | FragilitySweep, Field(discri
 
 
 class CaseConfig(StrictModel):
-    """A cw case: one simulation, and optionally the sweep that varies it."""
+    """A cw case: one simulation (the vehicle on the ground, thesis chapter 4; crossing a bridge,
+    chapter 6; passing towers, chapter 8; or the bridge alone, 6.4), and optionally the sweep
+    that varies it."""
 
     seed: int = Field(20140101, ge=0, le=2**63 - 1, description="Root random seed of the case [-].")
     seed_mode: Literal["common", "per_point"] = Field(

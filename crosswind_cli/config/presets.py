@@ -1,4 +1,5 @@
-"""Packaged presets and user data files: vehicles and aerodynamic coefficient sets.
+"""Packaged presets and user data files: vehicles (thesis Table 4.2), aerodynamic coefficient
+sets (Tables 4.1 and 6.4) and tower shielding sets (8.4.2).
 
 A data reference in a config is either a preset name (a file shipped in
 ``crosswind_cli/data``) or a path, relative to the config file's folder. File formats are
@@ -22,6 +23,7 @@ _DATA = resources.files("crosswind_cli") / "data"
 
 VEHICLE_PRESETS = ("two_axle_lorry",)
 COEFFICIENT_PRESETS = ("ground", "deck")
+SHIELDING_PRESETS = ("thesis_tower",)
 
 
 @functools.lru_cache(maxsize=32)
@@ -79,6 +81,21 @@ def load_vehicle_source(ref: str, base_dir: Path | str | None = None) -> dict[st
         Preset name (``two_axle_lorry``) or path of a YAML file with a ``parameters`` mapping.
     base_dir : path, optional
         Folder relative paths are taken from (the config file's folder).
+
+    Returns
+    -------
+    dict
+        The ``parameters`` mapping (keys of ``VehicleParameters``, SI units).
+
+    Raises
+    ------
+    ValueError
+        On an unknown preset, a missing or unreadable file, malformed YAML or no
+        ``parameters`` mapping (the message names the file).
+
+    References
+    ----------
+    Thesis Table 4.2 (the preset ``two_axle_lorry``).
     """
     text = _preset_text("vehicles", ref)
     where = f"preset '{ref}'"
@@ -100,6 +117,30 @@ def load_coefficient_source(ref: str, base_dir: Path | str | None = None) -> dic
 
     CSV format: a header ``name,c0,c1,c2,c3`` and rows S, L, P, Y, R (and optionally
     dS_dbeta ... dR_dbeta for the incidence derivatives); yaw in degrees, range 0-90.
+
+    Parameters
+    ----------
+    ref : str
+        Preset name (``ground``, ``deck``) or path of a YAML or CSV file.
+    base_dir : path, optional
+        Folder relative paths are taken from (the config file's folder).
+
+    Returns
+    -------
+    dict
+        The set's fields (``CoefficientSet``): polynomial constants [-/yaw_unit^k] and
+        incidence derivatives [1/rad/yaw_unit^k].
+
+    Raises
+    ------
+    ValueError
+        On an unknown preset, a missing or unreadable file, malformed YAML, or a CSV with a
+        wrong header, a short row or a non-numeric constant.
+
+    References
+    ----------
+    Thesis 4.3.3, equations 4.42-4.43 and Table 4.1 (preset ``ground``); 6.5, equation 6.27
+    and Table 6.4 (preset ``deck``).
     """
     text = _preset_text("aero", ref)
     where = f"preset '{ref}'"
@@ -147,3 +188,49 @@ def _coefficients_from_csv(text: str, where: str) -> dict[str, Any]:
         "coefficients": coefficients,
         "beta_derivatives": derivatives,
     }
+
+
+def load_shielding_source(ref: str, base_dir: Path | str | None = None) -> dict[str, Any]:
+    """A tower shielding set (``towers.shielding``) from a preset name or a YAML file.
+
+    Parameters
+    ----------
+    ref : str
+        Preset name (``data/shielding/``, e.g. 'thesis_tower') or path of a YAML file (e.g.
+        from ``cw aero fit --model gaussian``).
+    base_dir : path, optional
+        Folder relative paths are taken from (the config file's folder).
+
+    Returns
+    -------
+    dict
+        The set's fields (``ShieldingSet``); a file's ``reconstruction`` and ``fit`` reports
+        are dropped.
+
+    Raises
+    ------
+    ValueError
+        On an unknown preset, a missing or unreadable file, malformed YAML or no ``ratios``
+        mapping.
+
+    References
+    ----------
+    Thesis 8.4.2, equations 8.5-8.8 (shielding ratios); the preset reconstructed from
+    Table 7.5 (docs/assumptions.md).
+    """
+    text = _preset_text("shielding", ref) if ref in SHIELDING_PRESETS else None
+    if text is not None:
+        where = f"shielding preset {ref!r}"
+    else:
+        if not (ref.endswith((".yaml", ".yml")) or "/" in ref):
+            raise ValueError(f"unknown shielding preset {ref!r}; presets: {', '.join(SHIELDING_PRESETS)}, "
+                             "or give a YAML file path")
+        text, path = _read_user_file(ref, base_dir)
+        where = str(path)
+    data = _parse_yaml(text, where)
+    if not isinstance(data, dict) or "ratios" not in data:
+        raise ValueError(f"{where}: a shielding file needs a 'ratios' mapping (docs/presets.md)")
+    data = dict(data)
+    data.pop("reconstruction", None)
+    data.pop("fit", None)
+    return data

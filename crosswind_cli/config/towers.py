@@ -20,7 +20,7 @@ SHIELDED_NAMES = ("S", "L", "P", "Y", "R")
 
 
 class GaussianPeaks(StrictModel):
-    """One shielding-ratio component SR_ik(z) (8.8)."""
+    """One shielding-ratio component SR_ik(z) (thesis 8.4.2, equation 8.8)."""
 
     offset: float = Field(..., description="Offset SR_ik^0 [-] (SR_i1: per degree of yaw).")
     peaks: list[tuple[float, float, float]] = Field(
@@ -40,7 +40,7 @@ class GaussianPeaks(StrictModel):
 
 
 class ShieldingRatio(StrictModel):
-    """SR_i = SR_i0(z) + SR_i1(z) alpha_w (8.7)."""
+    """SR_i = SR_i0(z) + SR_i1(z) alpha_w (thesis 8.4.2, equation 8.7)."""
 
     sr0: GaussianPeaks = Field(..., description="SR_i0(z) [-].")
     sr1: GaussianPeaks = Field(..., description="SR_i1(z) [1/deg].")
@@ -72,7 +72,7 @@ class ShieldingSet(StrictModel):
 
 def _load_shielding(value: Any, info: ValidationInfo) -> Any:
     if isinstance(value, str):
-        from ..aerodynamics.tower_shielding import load_shielding_source
+        from .presets import load_shielding_source
 
         ctx = info.context or {}
         return load_shielding_source(value, ctx.get("base_dir"))

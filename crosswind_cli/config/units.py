@@ -1,4 +1,5 @@
-"""Unit handling at the config boundary: SI inside, km/h accepted for vehicle speeds.
+"""Unit handling at the config boundary: SI inside, km/h accepted for vehicle speeds (no
+thesis section of its own; the thesis quotes vehicle speeds in km/h, e.g. 4.7.2 and 6.8).
 
 A vehicle speed in a config may be written as a plain number (metres per second) or as a
 string with a unit: ``"80 km/h"``, ``"22.2 m/s"``. Internally every speed is in m/s.
@@ -30,6 +31,11 @@ def parse_speed(value: Any) -> Any:
     -------
     float
         The speed in m/s (numbers are returned as given, for pydantic to check).
+
+    Raises
+    ------
+    ValueError
+        If a string is neither a number nor ``"<number> <unit>"`` with a known unit.
     """
     if isinstance(value, str):
         try:
@@ -53,9 +59,40 @@ def parse_speed(value: Any) -> Any:
     return value
 
 
-def kmh(value_ms: float) -> float:
-    """Convert a speed from m/s to km/h."""
+def kmh(value_ms):
+    """A speed in km/h: the one m/s -> km/h conversion, for display, point ids and the km/h
+    columns of the results files.
+
+    Parameters
+    ----------
+    value_ms : float or ndarray
+        Speed [m/s].
+
+    Returns
+    -------
+    float or ndarray
+        ``value_ms * 3.6`` [km/h].
+    """
     return value_ms * 3.6
+
+
+def from_kmh(value_kmh):
+    """A speed in m/s, for speeds that code is given in km/h (a study's thesis values).
+
+    ``value / 3.6``: it can differ in the last bit from the config's ``"<v> km/h"``
+    (``v * KMH``); both are kept as they were so that results stay bit-identical.
+
+    Parameters
+    ----------
+    value_kmh : float or ndarray
+        Speed [km/h].
+
+    Returns
+    -------
+    float or ndarray
+        ``value_kmh / 3.6`` [m/s].
+    """
+    return value_kmh / 3.6
 
 
 Speed = Annotated[float, BeforeValidator(parse_speed)]

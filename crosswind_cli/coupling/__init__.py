@@ -3,10 +3,10 @@
 
 * :mod:`.kernel` - the jitted time loop (deck window, tyre forces on the modes, influence
   factors on the deck's wind loads, the iteration);
-* :mod:`.crossing` - config -> arrays -> kernel -> a :class:`~crosswind_cli.vehicle.simulate.RunResult`
+* :mod:`.crossing` - config -> arrays -> kernel -> a :class:`~crosswind_cli.coupling.crossing.CrossingRun`
   with the bridge's midspan histories.
 """
 
-from .crossing import CouplingError, deck_entry_times, lane_y, simulate_crossing
+from .crossing import CouplingError, CrossingRun, deck_entry_times, lane_y, simulate_crossing
 
-__all__ = ["CouplingError", "deck_entry_times", "lane_y", "simulate_crossing"]
+__all__ = ["CouplingError", "CrossingRun", "deck_entry_times", "lane_y", "simulate_crossing"]

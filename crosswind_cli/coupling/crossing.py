@@ -10,18 +10,40 @@ part 1. One wind field covers the approach and the deck.
 
 from __future__ import annotations
 
+from dataclasses import dataclass
+
 import numpy as np
 
 from ..aerodynamics.deck_influence import segment_factors, vehicle_wind_angle
 from ..bridge.buffeting import BridgeRun, deck_wind_loads, modal_loads, modal_system, modes_for
-from ..config.loading import ConfigError, SimulationError
 from ..config.models import CaseConfig
+from ..errors import ConfigError, SimulationError
 from ..vehicle import layout as L
-from ..vehicle.simulate import RunResult, prepare, run_result
+from ..vehicle.simulate import VehicleRun, prepare, vehicle_run
 from .kernel import integrate_crossing
 
 BETA, GAMMA = 0.25, 0.5
 """Newmark's average acceleration, as for the bridge alone."""
+
+
+@dataclass
+class CrossingRun:
+    """A crossing's three parts (thesis 6.8): the vehicle's run, the bridge's and the iterations.
+
+    Attributes
+    ----------
+    vehicle : VehicleRun
+        The vehicle's histories, verdicts and comfort, with the extra histories
+        ``vehicle_on_deck`` [-] and ``deck_vertical_under_vehicle`` [m].
+    bridge : BridgeRun
+        The bridge's midspan histories [m, rad] at the vehicle's time steps, and its modes.
+    iterations : ndarray (n_steps,) of int
+        Vehicle-bridge iterations used in each time step [-].
+    """
+
+    vehicle: VehicleRun
+    bridge: BridgeRun
+    iterations: np.ndarray
 
 
 class CouplingError(SimulationError):
@@ -29,7 +51,23 @@ class CouplingError(SimulationError):
 
 
 def lane_y(case: CaseConfig) -> float:
-    """Deck-axis Y of the lane's centre [m]: upwind is -Y for wind from the right."""
+    """Deck-axis Y of the lane's centre.
+
+    Parameters
+    ----------
+    case : CaseConfig
+        A case with a ``bridge`` (``crossing.lane_offset`` [m], ``crossing.lane_side``) and
+        its ``wind.from_side``.
+
+    Returns
+    -------
+    float
+        Y of the lane's centre from the deck axis [m]; upwind is -Y for wind from the right.
+
+    References
+    ----------
+    Thesis 6.8 (the vehicle in Lane 1, upwind, Figure 6.7).
+    """
     side = 1.0 if case.wind.from_side == "right" else -1.0
     sign = -side if case.bridge.crossing.lane_side == "upwind" else side
     return sign * case.bridge.crossing.lane_offset
@@ -53,13 +91,47 @@ def _check(case: CaseConfig, reach: float) -> None:
 
 
 def simulate_crossing(case: CaseConfig, seed: int, base_dir=None, vehicle_acts_on_deck: bool = True,
-                      road_seed: int | None = None) -> RunResult:
+                      road_seed: int | None = None) -> CrossingRun:
     """The vehicle of ``case`` crossing its bridge (thesis 6.7); see the module docstring.
 
     ``vehicle_acts_on_deck=False`` keeps everything but the vehicle's action on the bridge
     (its tyre forces, its influence on the deck's coefficients, the deck under its tyres):
     the same bridge under the same wind with the same numerics, to isolate what the
     vehicle does to the bridge.
+
+    Parameters
+    ----------
+    case : CaseConfig
+        A case with a vehicle and a ``bridge``; ``bridge.time_step`` must equal
+        ``simulation.time_step`` [s].
+    seed : int
+        Seed of the run's random streams (road and wind).
+    base_dir : str or Path, optional
+        Folder relative bridge-file paths are taken from (the config's folder).
+    vehicle_acts_on_deck : bool
+        Let the vehicle act on the bridge (see above).
+    road_seed : int, optional
+        Seed of the road alone; ``seed`` by default.
+
+    Returns
+    -------
+    CrossingRun
+        The vehicle's run, the bridge's midspan histories and the iterations per step.
+
+    Raises
+    ------
+    ConfigError
+        If the two time steps differ, the mean wind has an onset or a ramp, the approach is
+        shorter than the vehicle's reach, the time step is beyond the vehicle's RK4
+        stability limit, or the vehicle has no static equilibrium (``EquilibriumError``).
+    CouplingError
+        If a step's vehicle-bridge iteration does not converge within
+        ``bridge.crossing.max_iterations``.
+
+    References
+    ----------
+    Thesis 6.2 (equations 6.1 and 6.11), 6.4 (6.14-6.24), 6.5 (6.25-6.27), 6.6 (6.28-6.34)
+    and 6.7 (the iterative scheme, RK4 for the vehicle and Newmark-beta for the bridge).
     """
     br = case.bridge
     cr = br.crossing
@@ -120,24 +192,39 @@ def simulate_crossing(case: CaseConfig, seed: int, base_dir=None, vehicle_acts_o
             f"bridge.crossing.max_iterations = {cr.max_iterations} (tolerance {cr.tolerance:g}); the vehicle was at "
             f"X = {out[failed, L.O_X]:.1f} m"
         )
-    result = run_result(case, seed, out, s0, end)
-    result.history["vehicle_on_deck"] = out[:, L.O_ON_DECK] > 0.5
-    result.history["deck_vertical_under_vehicle"] = out[:, L.O_DECK_Z].copy()
+    run = vehicle_run(case, seed, out, s0, end)
+    run.history["vehicle_on_deck"] = out[:, L.O_ON_DECK] > 0.5
+    run.history["deck_vertical_under_vehicle"] = out[:, L.O_DECK_Z].copy()
     t = out[:, L.O_T]
-    result.bridge = BridgeRun(t=t, midspan_lateral=bridge[:, 0].copy(), midspan_vertical=bridge[:, 1].copy(),
-                              midspan_torsion=bridge[:, 2].copy(), modes=modes,
-                              modal_frequencies=modes.frequencies_hz, modal_damping=system.xi,
-                              coefficients=loads.coefficients)
-    result.iterations = iterations
-    return result
+    bridge_run = BridgeRun(t=t, midspan_lateral=bridge[:, 0].copy(), midspan_vertical=bridge[:, 1].copy(),
+                           midspan_torsion=bridge[:, 2].copy(), modes=modes,
+                           modal_frequencies=modes.frequencies_hz, modal_damping=system.xi,
+                           coefficients=loads.coefficients)
+    return CrossingRun(vehicle=run, bridge=bridge_run, iterations=iterations)
 
 
 def deck_entry_times(case: CaseConfig, length: float) -> dict[str, float]:
-    """When the cg enters the deck, reaches midspan and leaves it at the case's speed [s]
-    (the kinematics of thesis 6.8)."""
+    """When the cg enters the deck, reaches midspan and leaves it at the case's speed.
+
+    Parameters
+    ----------
+    case : CaseConfig
+        A case with a vehicle (speed [m/s]) and a ``bridge`` (approach length [m]).
+    length : float
+        Length of the deck [m].
+
+    Returns
+    -------
+    dict of str to float
+        'enter', 'midspan' and 'leave' [s] from the start of the run.
+
+    References
+    ----------
+    Thesis 6.8 (on the deck at 16.668 s, midspan at 57.947 s, off at 99.227 s at 60 km/h).
+    """
     a = case.bridge.crossing.approach_length
     v = case.vehicle.speed
     return {"enter": a / v, "midspan": (a + 0.5 * length) / v, "leave": (a + length) / v}
 
 
-__all__ = ["CouplingError", "deck_entry_times", "lane_y", "simulate_crossing"]
+__all__ = ["CouplingError", "CrossingRun", "deck_entry_times", "lane_y", "simulate_crossing"]

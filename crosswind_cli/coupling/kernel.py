@@ -68,6 +68,24 @@ def shape_values(x, phi, xd, yd, dz, out):
 
     Vertical: Hermite cubic of uz and -ry plus yd times the linear rx (6.30, 6.31); lateral:
     linear uy minus dz times rx (the surface lies dz above the axis).
+
+    Parameters
+    ----------
+    x : ndarray (n_deck,)
+        Deck nodes' positions from the first [m], increasing.
+    phi : ndarray (n_deck, 4, N)
+        Deck shapes uy, uz [m], rx, ry [rad] per unit modal coordinate.
+    xd, yd : float
+        The point along the deck [m] (clamped to the deck) and laterally from its axis [m].
+    dz : float
+        Height of the road surface above the deck's axis [m].
+    out : ndarray (2, N)
+        Receives the lateral and vertical displacement of the point per unit modal
+        coordinate [m].
+
+    References
+    ----------
+    Thesis 6.6.2, equations 6.30-6.31 and 6.34.
     """
     k, le, xi = _locate(x, xd)
     h1, h2, h3, h4 = hermite_cubic(xi, le)
@@ -82,8 +100,27 @@ def shape_values(x, phi, xd, yd, dz, out):
 
 @njit(cache=True, error_model="numpy")
 def tyre_modal_forces(x, phi, rec, deck_geom, buf, f):
-    """Generalised forces ``f`` (N,) of the four tyres' forces on the deck recorded in ``rec``
-    (6.28); a tyre off the deck has zero force there."""
+    """Generalised forces of the four tyres' forces on the deck (thesis 6.6.1, equation 6.28).
+
+    Each tyre's force on the deck, in earth Y and Z, is applied at its contact point and
+    projected on the modes with :func:`shape_values`; a tyre off the deck has zero force there.
+
+    Parameters
+    ----------
+    x : ndarray (n_deck,)
+        Deck nodes' positions from the first [m], increasing.
+    phi : ndarray (n_deck, 4, N)
+        Deck shapes uy, uz [m], rx, ry [rad] per unit modal coordinate.
+    rec : ndarray (N_OUT,)
+        One time step of the vehicle's output channels: the tyres' positions [m] and their
+        forces on the deck [N] (``layout.O_XW``, ``O_YW``, ``O_DECK_FY``, ``O_DECK_FZ``).
+    deck_geom : ndarray (layout.N_DECK_GEOM,)
+        The deck's placement on the road (approach length, lane Y, surface height [m]).
+    buf : ndarray (2, N)
+        Scratch space.
+    f : ndarray (N,)
+        Receives the generalised forces [N m per unit modal coordinate].
+    """
     for r in range(f.shape[0]):
         f[r] = 0.0
     length = x[x.shape[0] - 1]
@@ -102,7 +139,28 @@ def tyre_modal_forces(x, phi, rec, deck_geom, buf, f):
 
 @njit(cache=True, error_model="numpy")
 def deck_window(x, phi, q, v, lo, hi, wx, win):
-    """Nodal uy, uz, rx, ry and their rates of deck nodes lo..hi-1 from modal q, v."""
+    """Nodal displacements and velocities of a window of deck nodes from the modal state.
+
+    Parameters
+    ----------
+    x : ndarray (n_deck,)
+        Deck nodes' positions from the first [m].
+    phi : ndarray (n_deck, 4, N)
+        Deck shapes uy, uz [m], rx, ry [rad] per unit modal coordinate.
+    q, v : ndarray (N,)
+        Modal displacements and velocities.
+    lo, hi : int
+        The window: deck nodes lo .. hi - 1.
+    wx : ndarray (hi - lo,)
+        Receives the nodes' positions [m].
+    win : ndarray (hi - lo, 8)
+        Receives uy, uz [m], rx, ry [rad] and their rates [m/s, rad/s] (columns
+        ``deck_surface.W_*``).
+
+    References
+    ----------
+    Thesis 6.6.2 and 6.7, step 2 (the deck's displacements under the tyres at iteration k).
+    """
     for j in range(hi - lo):
         node = lo + j
         wx[j] = x[node]
@@ -128,7 +186,39 @@ def _interp_rows(table, t0, dt_table, t, out):
 def influence_modal_forces(x, phi, nodal, t0, dt_table, t, xc, r_seg, seg_len, j_min, f):
     """Add to ``f`` the generalised forces of the change of the deck's wind loads near the
     vehicle: (R_j - 1) times the nodal loads (6.16 to 6.23) on the segments j around the
-    vehicle's centre ``xc`` (deck coordinate). ``nodal``: (n_deck, 3, n_t) Y, Z, X-moment."""
+    vehicle's centre ``xc`` (deck coordinate).
+
+    A node belongs to segment j = round((x - xc) / seg_len); nodes outside the n_seg
+    segments keep the pure deck's loads.
+
+    Parameters
+    ----------
+    x : ndarray (n_deck,)
+        Deck nodes' positions from the first [m], increasing.
+    phi : ndarray (n_deck, 4, N)
+        Deck shapes uy, uz [m], rx, ry [rad] per unit modal coordinate.
+    nodal : ndarray (n_deck, 3, n_t)
+        Nodal wind loads of the pure deck: Y force [N], Z force [N], moment about X [N m].
+    t0, dt_table : float
+        Time of the first wind sample and the samples' spacing [s].
+    t : float
+        Time of the loads [s] (linear between samples, clamped).
+    xc : float
+        The vehicle's centre along the deck [m].
+    r_seg : ndarray (3, n_seg)
+        Influence factors R of the drag, lift and moment per segment [-].
+    seg_len : float
+        Segment length L_v / 3 [m].
+    j_min : int
+        Number of the first segment (-10 for the thesis's 21 segments).
+    f : ndarray (N,)
+        Generalised forces [N m per unit modal coordinate], added to in place.
+
+    References
+    ----------
+    Thesis 6.4.1, equations 6.16-6.21 (segments, averaging and the influence factors,
+    Tables 6.1-6.3), and 6.4.2, equation 6.23.
+    """
     n_seg = r_seg.shape[1]
     k, k1, w = grid_cell((t - t0) / dt_table, nodal.shape[2])
     reach = (n_seg // 2 + 0.5) * seg_len
@@ -148,8 +238,26 @@ def influence_modal_forces(x, phi, nodal, t0, dt_table, t, xc, r_seg, seg_len, j
 
 @njit(cache=True, error_model="numpy")
 def accept_iterate(new, guess, tol):
-    """Copy the new iterate into ``guess``; True when it moved by at most ``tol`` times its
-    largest component (or not at all)."""
+    """Convergence test of the vehicle-bridge iteration; copies the new iterate into ``guess``.
+
+    Parameters
+    ----------
+    new : ndarray (N,)
+        The new iterate of the modal displacements.
+    guess : ndarray (N,)
+        The previous iterate, overwritten with ``new``.
+    tol : float
+        Relative tolerance [-] (``bridge.crossing.tolerance``).
+
+    Returns
+    -------
+    bool
+        True when max |new - guess| <= tol max |new| (or nothing moved).
+
+    References
+    ----------
+    Thesis 6.7, step 7 (repeat until convergence).
+    """
     change = 0.0
     scale = 0.0
     for r in range(new.shape[0]):
@@ -208,6 +316,11 @@ def integrate_crossing(s0, p, road_z, road_geom, wind_u, wind_w, wind_geom, deck
         -1, or the step that did not converge (the outputs end there).
     end : int
         How the run ended (layout.END_*, as :func:`~crosswind_cli.vehicle.kernel.integrate_vehicle`).
+
+    References
+    ----------
+    Thesis 6.7 (steps 1 to 7), with 6.2 (equations 6.1 and 6.11), 6.4 (6.14-6.24) and 6.6
+    (6.28-6.34); RK4 for the vehicle (4.6.1) and Newmark (1959) for the bridge.
     """
     n_modes = q0.shape[0]
     n_deck = deck_x.shape[0]

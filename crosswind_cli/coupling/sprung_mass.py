@@ -19,9 +19,10 @@ from __future__ import annotations
 import numpy as np
 from numba import njit
 
+from ..bridge.deck_surface import deck_surface
 from ..bridge.newmark import _lu_solve, newmark_history_load, newmark_velocity_acceleration
 from ..constants import GRAVITY
-from ..vehicle.kernel import _blend, deck_surface
+from ..vehicle.kernel import _blend
 from ..vehicle.layout import N_WINDOW_COLS
 from .kernel import accept_iterate, deck_window, shape_values
 
@@ -62,15 +63,19 @@ def cross_sprung_mass(deck_x, phi, Me, Ce, lu, piv, mass, stiffness, damping, sp
                       tol, max_iter):
     """Integrate the sprung mass crossing the deck.
 
+    The mass starts at rest in its static position with the deck at rest; within every step
+    the RK4 step of the mass and the Newmark step of the bridge (average acceleration) are
+    iterated until the modal displacements converge.
+
     Parameters
     ----------
     deck_x : ndarray (n_deck,)
         Deck nodes from the first [m].
     phi : ndarray (n_deck, 4, N)
-        Mass-normalised deck shapes uy, uz, rx, ry.
+        Mass-normalised deck shapes uy, uz [m], rx, ry [rad] per unit modal coordinate.
     Me, Ce : ndarray (N, N)
-        Modal mass and damping; ``lu``, ``piv`` the effective stiffness's LU factors (average
-        acceleration).
+        Modal mass [-] and damping [1/s] per unit modal mass; ``lu``, ``piv`` the effective
+        stiffness's LU factors (average acceleration, beta = 1/4, gamma = 1/2).
     mass, stiffness, damping : float
         m_v [kg], k_v [N/m], c_v [N s/m].
     speed : float
@@ -78,17 +83,26 @@ def cross_sprung_mass(deck_x, phi, Me, Ce, lu, piv, mass, stiffness, damping, sp
     x_start : float
         Position of the mass at t = 0 along the deck axis (negative: on the approach) [m].
     n_steps, dt, tol, max_iter
-        Steps, step [s], convergence tolerance of the modal displacements and iteration limit.
+        Steps [-], step [s], relative convergence tolerance of the modal displacements [-]
+        and iteration limit [-].
 
     Returns
     -------
     q : ndarray (n_steps + 1, N)
-        Modal displacements.
+        Modal displacements [unit of the modal coordinate].
     vehicle : ndarray (n_steps + 1, 3)
-        z [m], z' [m/s], z'' [m/s^2] of the mass.
+        z [m], z' [m/s], z'' [m/s^2] of the mass, from its static position, up positive.
     iterations : ndarray (n_steps,) of int64
+        Iterations used in each step [-].
     failed_step : int
-        -1, or the step that did not converge.
+        -1, or the step that did not converge (the outputs end there).
+
+    References
+    ----------
+    Thesis 6.7 (the partitioned iteration) and 2.3.2 (the vehicle as a lumped mass on a
+    spring-dashpot unit); Biggs, J. M. (1964). *Introduction to Structural Dynamics*;
+    Yang, Y. B. and Yau, J. D. (1997). Vehicle-bridge interaction element for dynamic
+    analysis. *J. Struct. Eng.*, ASCE, 123(11), 1512-1518.
     """
     beta = 0.25
     gamma = 0.5

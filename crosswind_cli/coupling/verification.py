@@ -1,5 +1,5 @@
-"""Independent references for the vehicle-bridge coupling (used by the tests and by
-``studies/vbi_verification.yaml``).
+"""Independent references for the vehicle-bridge coupling of thesis 6.6-6.7 (used by the
+tests and by ``studies/vbi_verification.yaml``).
 
 * :func:`simply_supported_beam_file`: a simply supported spine beam in the FE-file format
   (docs/bridges.md), pinned-roller with torsion held at both ends.
@@ -31,7 +31,19 @@ from .sprung_mass import cross_sprung_mass
 
 @dataclass(frozen=True)
 class Beam:
-    """A simply supported beam (SI units)."""
+    """A simply supported Euler-Bernoulli beam (SI units); defaults of Yang and Yau (1997).
+
+    Attributes
+    ----------
+    length : float
+        Span L [m].
+    elastic_modulus : float
+        Young's modulus E [Pa].
+    inertia : float
+        Second moment of area for vertical bending I [m^4].
+    mass_per_length : float
+        Mass per metre m [kg/m].
+    """
 
     length: float = 25.0  # [m]
     elastic_modulus: float = 2.87e9  # [Pa]
@@ -40,15 +52,48 @@ class Beam:
 
     @property
     def EI(self) -> float:
+        """Bending stiffness E I [N m^2]."""
         return self.elastic_modulus * self.inertia
 
     def omega(self, r):
-        """Circular frequency of vertical mode r [rad/s]."""
+        """Circular frequency of vertical mode r, (r pi / L)^2 sqrt(E I / m).
+
+        Parameters
+        ----------
+        r : int or array_like of int
+            Mode number(s), 1-based.
+
+        Returns
+        -------
+        float or ndarray
+            Circular frequency [rad/s].
+        """
         return (np.asarray(r) * np.pi / self.length) ** 2 * math.sqrt(self.EI / self.mass_per_length)
 
 
 def simply_supported_beam_file(folder, beam: Beam = Beam(), n_elements: int = 50, name: str = "beam.yaml") -> Path:
-    """Write the beam as an FE file (lateral, torsional and axial modes well above the vertical)."""
+    """Write the beam as an FE file (lateral, torsional and axial modes well above the vertical).
+
+    A spine of ``n_elements`` beams at Z = 10 m, pinned at X = 0 (ux, uy, uz, rx held) and on
+    a roller at X = L (uy, uz, rx held); lateral inertia 40 I, torsion constant 5 I, polar
+    mass moment 4 m [kg m^2/m], deck width 10 m.
+
+    Parameters
+    ----------
+    folder : str or Path
+        Folder to write into.
+    beam : Beam
+        The beam.
+    n_elements : int
+        Number of beam elements.
+    name : str
+        File name.
+
+    Returns
+    -------
+    Path
+        The file written (format of docs/bridges.md).
+    """
     x = np.linspace(0.0, beam.length, n_elements + 1)
     E, Iy, rho = beam.elastic_modulus, beam.inertia, beam.mass_per_length
     doc = {
@@ -66,8 +111,26 @@ def simply_supported_beam_file(folder, beam: Beam = Beam(), n_elements: int = 50
 
 
 def vertical_modes(path, n_vertical: int, n_modes: int = 20):
-    """Deck positions, shapes (n_deck, 4, n_vertical) and circular frequencies of the first
-    vertical modes of an FE-file bridge, undamped."""
+    """The first vertical modes of an FE-file bridge.
+
+    Parameters
+    ----------
+    path : str or Path
+        FE file (e.g. from :func:`simply_supported_beam_file`).
+    n_vertical : int
+        Vertical modes wanted.
+    n_modes : int
+        Modes solved, among which the vertical ones are picked (by :func:`~crosswind_cli.bridge.modes.classify`).
+
+    Returns
+    -------
+    x : ndarray (n_deck,)
+        Deck nodes' positions from the first [m].
+    shapes : ndarray (n_deck, 4, n_vertical)
+        Mass-normalised shapes uy, uz [m], rx, ry [rad] per unit modal coordinate.
+    omega : ndarray (n_vertical,)
+        Circular frequencies [rad/s].
+    """
     from ..bridge.modes import bridge_modes
     from ..config.bridge import BridgeConfig
 
@@ -80,8 +143,45 @@ def vertical_modes(path, n_vertical: int, n_modes: int = 20):
 
 
 def sprung_mass_partitioned(path, n_vertical, mass, stiffness, damping, speed, dt, tol=1e-10, max_iter=50):
-    """cw's partitioned crossing; returns t [s], midspan deflection [m] (up positive), the
-    mass's (z, z', z'') and the iterations per step."""
+    """A sprung mass crossing an FE-file beam by cw's partitioned scheme, undamped bridge.
+
+    The mass starts over the first deck node and the run ends when it reaches the last.
+
+    Parameters
+    ----------
+    path : str or Path
+        FE file of the beam.
+    n_vertical : int
+        Vertical modes used.
+    mass, stiffness, damping : float
+        m_v [kg], k_v [N/m], c_v [N s/m].
+    speed : float
+        v [m/s].
+    dt : float
+        Time step [s].
+    tol, max_iter : float, int
+        Relative convergence tolerance [-] and iteration limit of each step.
+
+    Returns
+    -------
+    t : ndarray
+        Times [s].
+    midspan : ndarray
+        Midspan deflection [m], up positive.
+    vehicle : ndarray (n, 3)
+        z [m], z' [m/s], z'' [m/s^2] of the mass.
+    iterations : ndarray
+        Iterations per step [-].
+
+    Raises
+    ------
+    RuntimeError
+        If a step does not converge.
+
+    References
+    ----------
+    Thesis 6.7 (partitioned iteration).
+    """
     x, phi, omega = vertical_modes(path, n_vertical)
     n = len(omega)
     Me, Ce, Ke = np.eye(n), np.zeros((n, n)), np.diag(omega**2)
@@ -97,7 +197,41 @@ def sprung_mass_partitioned(path, n_vertical, mass, stiffness, damping, speed, d
 
 
 def sprung_mass_monolithic(beam: Beam, n_vertical, mass, stiffness, damping, speed, t_end, n_out=2001):
-    """The monolithic reference; returns t, midspan deflection, z and z'' of the mass."""
+    """The monolithic reference: the sprung mass on the beam's exact sine modes, one ODE.
+
+    Beam modes phi_r = sqrt(2 / (m L)) sin(r pi x / L), undamped, with the mass's contact
+    force on them, integrated by DOP853 (rtol 1e-10) from rest.
+
+    Parameters
+    ----------
+    beam : Beam
+        The beam.
+    n_vertical : int
+        Modes used.
+    mass, stiffness, damping : float
+        m_v [kg], k_v [N/m], c_v [N s/m].
+    speed : float
+        v [m/s].
+    t_end : float
+        End of the run [s].
+    n_out : int
+        Output times, evenly spaced over [0, t_end].
+
+    Returns
+    -------
+    t : ndarray
+        Times [s].
+    midspan : ndarray
+        Midspan deflection [m], up positive.
+    z : ndarray
+        Displacement of the mass from its static position [m], up positive.
+    z_acc : ndarray
+        Its acceleration [m/s^2].
+
+    References
+    ----------
+    Biggs, J. M. (1964). *Introduction to Structural Dynamics*; Yang and Yau (1997).
+    """
     r = np.arange(1, n_vertical + 1)
     omega = beam.omega(r)
     amp = math.sqrt(2.0 / (beam.mass_per_length * beam.length))
@@ -123,8 +257,33 @@ def sprung_mass_monolithic(beam: Beam, n_vertical, mass, stiffness, damping, spe
 
 
 def moving_force_midspan(beam: Beam, force, speed, t, modes=(1, 3, 5)):
-    """Fryba's series: midspan deflection [m] (up positive) under a downward constant force
-    [N] crossing at ``speed`` [m/s], undamped, at times ``t`` (on the beam)."""
+    """Fryba's series for a constant force crossing an undamped simply supported beam.
+
+    w(L/2, t) = -sum_r 2 P L^3 / (pi^4 E I r^4 (1 - S_r^2)) (sin(r pi v t / L) - S_r sin(w_r t))
+    sin(r pi / 2), S_r = r pi v / (L w_r).
+
+    Parameters
+    ----------
+    beam : Beam
+        The beam.
+    force : float
+        Downward force P [N].
+    speed : float
+        v [m/s].
+    t : array_like
+        Times while the force is on the beam [s], from its entry.
+    modes : sequence of int
+        Mode numbers summed (the even ones vanish at midspan).
+
+    Returns
+    -------
+    ndarray
+        Midspan deflection [m], up positive.
+
+    References
+    ----------
+    Fryba, L. (1972). *Vibration of Solids and Structures under Moving Loads*. Noordhoff.
+    """
     t = np.asarray(t, dtype=float)
     w = np.zeros_like(t)
     L = beam.length

@@ -1,5 +1,7 @@
-"""Writing the two kinds of results file: a run (time histories) and a sweep (points and,
-for a critical sweep, the accident vehicle speeds). Layout in docs/output.md.
+"""Writing the results files of the thesis's analyses: a run (the time histories of thesis
+4.7, 6.8 and 8.6), a sweep (points and, for a critical sweep, the accident vehicle speeds of
+4.7.2 and 8.6.4), and the wind field (4.3.1), road (4.4) and bridge modes (6.3, 6.8) files.
+Layout in docs/output.md.
 """
 
 from __future__ import annotations
@@ -9,9 +11,11 @@ from pathlib import Path
 import numpy as np
 
 from ..assessment.safety import METRIC_UNITS, RUN_STATUSES
+from ..config.units import kmh
+from ..simulation import RunResult
+from ..sweep.kinds import SweepOutcome
 from ..sweep.points import SPEED_PATHS
-from ..sweep.studies import SweepOutcome
-from ..vehicle.simulate import HISTORY_DESCRIPTIONS, HISTORY_UNITS, RunResult
+from ..vehicle.simulate import HISTORY_DESCRIPTIONS, HISTORY_UNITS
 from .hdf5 import atomic_h5, write_dataset, write_provenance
 
 PATH_UNITS = {
@@ -30,7 +34,19 @@ PATH_UNITS = {
 
 
 def swept_units(path: str) -> str:
-    """Unit of a swept config key, from the field description's bracket."""
+    """Unit of a swept config key.
+
+    Parameters
+    ----------
+    path : str
+        Dotted key path (or 'realisation').
+
+    Returns
+    -------
+    str
+        The unit (e.g. 'm/s'; '1' for a dimensionless one), from ``PATH_UNITS`` or the field
+        description's bracket; '' when none is known.
+    """
     if path in PATH_UNITS:
         return PATH_UNITS[path]
     from ..config.schema import field_unit
@@ -39,8 +55,34 @@ def swept_units(path: str) -> str:
 
 
 def write_run(path: Path | str, result: RunResult, config_yaml: str, sha: str) -> None:
-    """A run file: provenance, ``/history`` and ``/assessment``; a crossing adds ``/bridge``
-    and ``/modes``."""
+    """Write a run file: provenance, ``/history`` and ``/assessment`` (and ``/comfort`` when
+    evaluated); a crossing adds ``/bridge`` and ``/modes``; the bridge alone (kind
+    ``bridge_run``) has only ``/bridge`` and ``/modes``.
+
+    Parameters
+    ----------
+    path : str or Path
+        Output file.
+    result : RunResult
+        The run.
+    config_yaml : str
+        The resolved config.
+    sha : str
+        Its SHA-256.
+
+    Raises
+    ------
+    OutputError
+        If the file cannot be written (a full disk, a read-only folder).
+
+    References
+    ----------
+    Thesis 4.6 (safety and comfort of the vehicle), 6.8 (the bridge's and the vehicle's
+    responses on the bridge) and 8.6.
+    """
+    if result.vehicle is None:
+        write_bridge_run(path, result.bridge, config_yaml, sha, result.seed)
+        return
     with atomic_h5(path) as f:
         write_provenance(f, "run", config_yaml, sha)
         f.attrs["seed"] = result.seed
@@ -80,8 +122,31 @@ def write_run(path: Path | str, result: RunResult, config_yaml: str, sha: str) -
 
 
 def write_sweep(path: Path | str, outcome: SweepOutcome, config_yaml: str, sha: str) -> None:
-    """A sweep file: provenance, ``/points`` and, for a critical sweep, ``/critical`` (and a
-    comparison's ``/critical_<name>`` with its ``/points_<name>``)."""
+    """Write a sweep file: provenance, ``/points`` and, for a critical sweep, ``/critical`` (and
+    a comparison's ``/critical_<name>`` with its ``/points_<name>``), for a fragility sweep
+    ``/fragility``.
+
+    Parameters
+    ----------
+    path : str or Path
+        Output file.
+    outcome : SweepOutcome
+        The sweep's points, metrics and tables.
+    config_yaml : str
+        The resolved config.
+    sha : str
+        Its SHA-256.
+
+    Raises
+    ------
+    OutputError
+        If the file cannot be written (a full disk, a read-only folder).
+
+    References
+    ----------
+    Thesis 4.7.2 (Figure 4.30) and 8.6.4 (Figure 8.28): accident vehicle speeds; 9.2,
+    recommendation 4 (fragility).
+    """
     with atomic_h5(path) as f:
         write_provenance(f, outcome.kind, config_yaml, sha)
         if outcome.shard is not None:
@@ -98,7 +163,23 @@ def write_sweep(path: Path | str, outcome: SweepOutcome, config_yaml: str, sha: 
 
 
 def write_points_group(f, name: str, outcome: SweepOutcome) -> None:
-    """One row per simulated point: the swept values, the metrics, seed, id and stage."""
+    """Write a points group: one row per simulated point.
+
+    Parameters
+    ----------
+    f : h5py.File or h5py.Group
+        Where the group goes.
+    name : str
+        Group name ('points' or 'points_<name>').
+    outcome : SweepOutcome
+        The points and their metrics.
+
+    Notes
+    -----
+    Columns: the swept values (units of their keys; a vehicle speed also in km/h), the
+    safety (and comfort) metrics, seed, point id, stage, and a critical sweep's round and
+    outer index or a grid's plan index.
+    """
     g = f.create_group(name)
     columns: list[str] = []
     for k, p in enumerate(outcome.swept_paths):
@@ -106,7 +187,7 @@ def write_points_group(f, name: str, outcome: SweepOutcome) -> None:
         write_dataset(g, p, vals, swept_units(p), f"swept config key {p}")
         columns.append(p)
         if p in SPEED_PATHS:
-            write_dataset(g, "vehicle_speed_kmh", vals * 3.6, "km/h", "vehicle speed in km/h")
+            write_dataset(g, "vehicle_speed_kmh", kmh(vals), "km/h", "vehicle speed in km/h")
             columns.append("vehicle_speed_kmh")
     units = dict(METRIC_UNITS)
     if outcome.metrics and "a_v" in outcome.metrics[0]:
@@ -137,14 +218,30 @@ def write_points_group(f, name: str, outcome: SweepOutcome) -> None:
 
 
 def write_fragility_group(f, frag: dict) -> None:
-    """``/fragility``: counts, probabilities with their intervals, and the lognormal curves."""
+    """Write ``/fragility``: counts, probabilities with their intervals, and the lognormal curves.
+
+    Parameters
+    ----------
+    f : h5py.File
+        The sweep file.
+    frag : dict
+        The fragility table (``sweep.fragility.aggregate``): vehicle speeds [m/s], winds
+        [unit of the wind key], counts and, per criterion, failures, probabilities [-],
+        Clopper-Pearson intervals [-], lognormal median [unit of the wind key] and
+        dispersion beta [-].
+
+    References
+    ----------
+    Thesis 9.2, recommendation 4 (reliability analysis from more wind and road samples);
+    Clopper, C. J. and Pearson, E. S. (1934). *Biometrika* 26, 404-413.
+    """
     g = f.create_group("fragility")
     g.attrs["wind_path"] = frag["wind_path"]
     g.attrs["realisations"] = frag["realisations"]
     g.attrs["confidence"] = frag["confidence"]
     g.attrs["probability_levels"] = np.array(frag["levels"], dtype=float)
     g.attrs["criteria"] = list(frag["criteria"])
-    write_dataset(g, "vehicle_speed_kmh", np.array(frag["vehicle_speeds"]) * 3.6, "km/h", "vehicle speed of each row")
+    write_dataset(g, "vehicle_speed_kmh", kmh(np.array(frag["vehicle_speeds"])), "km/h", "vehicle speed of each row")
     write_dataset(g, "wind", np.array(frag["winds"], dtype=float), swept_units(frag["wind_path"]),
                   f"the wind parameter {frag['wind_path']}, one column each")
     for key, what in (("n_valid", "realisations whose verdicts count, (vehicle, wind): the accident probabilities' n"),
@@ -170,7 +267,23 @@ def write_fragility_group(f, frag: dict) -> None:
 def write_critical_group(f, name: str, c: dict) -> None:
     """The accident vehicle speeds of a critical sweep, one row per outer value: per criterion
     (and the pseudo-criterion 'lost') the median over the realisations, their band and count
-    of 'none', and every realisation's value (outer value x realisation)."""
+    of 'none', and every realisation's value (outer value x realisation).
+
+    Parameters
+    ----------
+    f : h5py.File
+        The sweep file.
+    name : str
+        Group name ('critical' or 'critical_<name>').
+    c : dict
+        The critical table: outer path and values, criteria, accident vehicle speeds
+        [km/h], statuses and counts.
+
+    References
+    ----------
+    Thesis 4.7.2 (accident vehicle speed against the gust speed, Figure 4.30) and 8.6.4
+    (Figure 8.28).
+    """
     cg = f.create_group(name)
     cg.attrs["outer_path"] = c["outer_path"]
     cg.attrs["criteria"] = list(c["criteria"])
@@ -218,7 +331,28 @@ def write_critical_group(f, name: str, c: dict) -> None:
 
 
 def write_wind(path: Path | str, field, config_yaml: str, sha: str, seed: int) -> None:
-    """A wind-field file: ``/wind`` with t, x, u, w (n_x by n_t)."""
+    """Write a wind-field file: ``/wind`` with t [s], x [m], u, w [m/s] (n_x by n_t).
+
+    Parameters
+    ----------
+    path : str or Path
+        Output file.
+    field : TurbulentField
+        The field (mean speed [m/s], u* [m/s], height [m] as attributes).
+    config_yaml, sha : str
+        The resolved config and its SHA-256.
+    seed : int
+        The seed it was drawn with.
+
+    Raises
+    ------
+    OutputError
+        If the file cannot be written (a full disk, a read-only folder).
+
+    References
+    ----------
+    Thesis 4.3.1 (fluctuating wind velocity, equations 4.29-4.35).
+    """
     with atomic_h5(path) as f:
         write_provenance(f, "wind", config_yaml, sha)
         f.attrs["seed"] = seed
@@ -236,7 +370,28 @@ def write_wind(path: Path | str, field, config_yaml: str, sha: str, seed: int) -
 
 
 def write_road(path: Path | str, road, config_yaml: str, sha: str, seed: int) -> None:
-    """A road-roughness file: ``/road`` with x, y and z (n_y by n_x)."""
+    """Write a road-roughness file: ``/road`` with x, y and z [m] (n_y by n_x).
+
+    Parameters
+    ----------
+    path : str or Path
+        Output file.
+    road : RoadGrid
+        The road realisation.
+    config_yaml, sha : str
+        The resolved config and its SHA-256.
+    seed : int
+        The seed it was drawn with.
+
+    Raises
+    ------
+    OutputError
+        If the file cannot be written (a full disk, a read-only folder).
+
+    References
+    ----------
+    Thesis 4.4 (roughness in line and in plane, equations 4.44-4.51).
+    """
     with atomic_h5(path) as f:
         write_provenance(f, "road", config_yaml, sha)
         f.attrs["seed"] = seed
@@ -248,7 +403,27 @@ def write_road(path: Path | str, road, config_yaml: str, sha: str, seed: int) ->
 
 
 def write_modes(path: Path | str, modes, config_yaml: str, sha: str) -> None:
-    """A bridge-modes file: ``/modes`` (frequency, type, energy shares) and ``/deck_shapes``."""
+    """Write a bridge-modes file: ``/modes`` (frequency, type, energy shares) and ``/deck_shapes``.
+
+    Parameters
+    ----------
+    path : str or Path
+        Output file.
+    modes : BridgeModes
+        The modes (frequencies [Hz], types, shares [-], deck shapes [m, rad] per unit modal
+        coordinate).
+    config_yaml, sha : str
+        The resolved config and its SHA-256.
+
+    Raises
+    ------
+    OutputError
+        If the file cannot be written (a full disk, a read-only folder).
+
+    References
+    ----------
+    Thesis 6.8 (first lateral, vertical and torsional modes, Figures 6.10-6.12).
+    """
     with atomic_h5(path) as f:
         write_provenance(f, "modes", config_yaml, sha)
         g = f.create_group("modes")
@@ -273,8 +448,29 @@ def write_modes(path: Path | str, modes, config_yaml: str, sha: str) -> None:
 
 
 def write_bridge_run(path: Path | str, run, config_yaml: str, sha: str, seed: int) -> None:
-    """A bridge-alone run: ``/bridge`` with t and the midspan responses, their r.m.s. values
-    (attributes), amplitude spectra, and the modes used."""
+    """Write a bridge-alone run: ``/bridge`` with t and the midspan responses, their r.m.s.
+    values (attributes), amplitude spectra, and the modes used.
+
+    Parameters
+    ----------
+    path : str or Path
+        Output file.
+    run : BridgeRun
+        The run.
+    config_yaml, sha : str
+        The resolved config and its SHA-256.
+    seed : int
+        The run's seed.
+
+    Raises
+    ------
+    OutputError
+        If the file cannot be written (a full disk, a read-only folder).
+
+    References
+    ----------
+    Thesis 6.4 and 6.7 (the bridge under static, buffeting and self-excited wind loads).
+    """
     with atomic_h5(path) as f:
         write_provenance(f, "bridge_run", config_yaml, sha)
         f.attrs["seed"] = seed
@@ -282,8 +478,21 @@ def write_bridge_run(path: Path | str, run, config_yaml: str, sha: str, seed: in
 
 
 def write_bridge_group(f, run) -> None:
-    """Groups ``/bridge`` (t, midspan histories, r.m.s., spectra) and ``/modes`` of a bridge run
-    or of a crossing's bridge."""
+    """Write the groups ``/bridge`` (t, midspan histories, r.m.s., spectra up to 5 Hz) and
+    ``/modes`` of a bridge run or of a crossing's bridge.
+
+    Parameters
+    ----------
+    f : h5py.File
+        The results file.
+    run : BridgeRun
+        Midspan lateral, vertical [m] and torsion [rad] histories at a uniform step, and the
+        modes (frequencies [Hz], types, damping ratios [-]).
+
+    References
+    ----------
+    Thesis 6.8.1 (dynamic responses of the bridge at midspan, Figures 6.13-6.14).
+    """
     from ..comfort import amplitude_spectrum
 
     g = f.create_group("bridge")

@@ -94,6 +94,10 @@ def reference_psd(roughness_class: str) -> float:
     ------
     ValueError
         For an unknown class.
+
+    References
+    ----------
+    Thesis 4.4.1, equation 4.45 and the class values after it; ISO 8608 road classes A-H.
     """
     return _THESIS_G0[_check_class(roughness_class)]
 
@@ -116,6 +120,10 @@ def iso8608_gd_n0(roughness_class: str) -> float:
     ------
     ValueError
         For an unknown class.
+
+    References
+    ----------
+    ISO 8608:1995, Table 1 (geometric mean of each class).
     """
     return _ISO_GD_N0[_check_class(roughness_class)]
 
@@ -137,6 +145,10 @@ def gd_n0_to_reference_psd(gd: float) -> float:
     -------
     float
         G(Omega0) at Omega0 = 1 rad/m, one-sided in angular spatial frequency [m^3].
+
+    References
+    ----------
+    ISO 8608:1995 (Gd(n) = Gd(n0) (n/n0)^-2, n0 = 0.1 cycle/m); thesis 4.4.1, equation 4.45.
     """
     return float(gd) * 2.0 * math.pi * ISO_REFERENCE_FREQUENCY**2
 
@@ -154,6 +166,10 @@ def reference_psd_to_gd_n0(g0: float) -> float:
     float
         Gd(n0) at n0 = 0.1 cycle/m, one-sided in spatial frequency [m^3];
         Gd(n0) = G(Omega0) / (2 pi n0^2) = 15.9 G(Omega0).
+
+    References
+    ----------
+    ISO 8608:1995 (Gd(n) = Gd(n0) (n/n0)^-2, n0 = 0.1 cycle/m); thesis 4.4.1, equation 4.45.
     """
     return float(g0) / (2.0 * math.pi * ISO_REFERENCE_FREQUENCY**2)
 
@@ -178,6 +194,10 @@ def displacement_psd(omega, g0: float, omega_min: float, omega_max: float):
     float or numpy.ndarray
         G(Omega), one-sided in angular spatial frequency [m^3]; a float for a scalar
         ``omega``, else an array of its shape.
+
+    References
+    ----------
+    Thesis 4.4.1, equation 4.45; ISO 8608 one-parameter PSD with waviness w = 2.
     """
     w = np.asarray(omega, dtype=np.float64)
     out = np.zeros(w.shape, dtype=np.float64)
@@ -252,7 +272,11 @@ def generate_line(
     Raises
     ------
     ValueError
-        If length/dx is not a whole number or omega_max >= pi/dx.
+        If length/dx is not a whole number, omega_max >= pi/dx, g0 < 0 or the band is empty.
+
+    References
+    ----------
+    Thesis 4.4.1, equations 4.44 and 4.45; Shinozuka spectral representation.
     """
     nx = _grid_size(length, dx)
     _check_band(g0, omega_min, omega_max, dx)
@@ -323,6 +347,11 @@ def generate_plane(
     ------
     ValueError
         If length/dx is not a whole number, omega_max >= pi/dx, or a parameter is out of range.
+
+    References
+    ----------
+    Thesis 4.4.2, equations 4.47 to 4.51 (coherence after Bogsjo 2008) and 4.3.1 (the same
+    triangular spectral representation as the wind, equations 4.29 to 4.33).
     """
     nx = _grid_size(length, dx)
     _check_band(g0, omega_min, omega_max, dx)
@@ -360,6 +389,15 @@ class RoadGrid:
         Lateral position Y of the first line [m].
     dy : float
         Lateral spacing of the lines [m]; 1.0 when there is one line.
+
+    Raises
+    ------
+    ValueError
+        If z is not of shape (ny >= 1, nx >= 2) or a spacing is not positive.
+
+    References
+    ----------
+    Thesis 4.4 (roughness in line, 4.4.1, and in plane, 4.4.2).
     """
 
     z: np.ndarray
@@ -427,6 +465,10 @@ def build_road(road_config, rng: np.random.Generator) -> RoadGrid:
     ------
     ValueError
         For an unknown road kind, or a length that is not a whole number of grid spacings.
+
+    References
+    ----------
+    Thesis 4.4.1 (equations 4.44, 4.45) and 4.4.2 (equations 4.47 to 4.51).
     """
     kind = getattr(road_config, "kind", None)
     if kind == "smooth":

@@ -1,4 +1,5 @@
-"""Road-height lookup for the vehicle's numba integration kernel.
+"""Road-height lookup for the vehicle's numba integration kernel (the contact height Z_g of
+thesis 4.2.4, equation 4.20, on the roughness of 4.4).
 
 `road_height` interpolates a `~crosswind_cli.road.roughness.RoadGrid` bilinearly at an
 earth-frame position (X, Y) and returns the height and its two slopes. The road is periodic
@@ -40,6 +41,11 @@ def road_height(z, x0, dx, y0, dy, X, Y):
         (h [m], dh/dX [-], dh/dY [-]) of the bilinear interpolant; dh/dY is 0 outside the
         band of lines and when ny == 1; on a grid column dh/dX is the slope of the cell on
         its +X side.
+
+    References
+    ----------
+    Thesis 4.2.4, equations 4.20 and 4.21 (the ground height Z_g under a tyre and its rate,
+    from the slopes); 6.6.2, equation 6.32 (dZ_g/dX, dZ_g/dY); the road of 4.4.
     """
     ny = z.shape[0]
     nx = z.shape[1]

@@ -1,6 +1,7 @@
-"""`cw study run studies/NAME.yaml`: run a thesis reproduction and write studies/NAME.md
-and its reference summary studies/NAME.reference.json; `cw study check` compares a new run
-with that reference.
+"""`cw study run studies/NAME.yaml`: run the reproduction of a thesis section (the study's
+``thesis_section``, e.g. 4.7.2, 6.8 or 8.6) and write studies/NAME.md and its reference
+summary studies/NAME.reference.json; `cw study check` compares a new run with that
+reference.
 
 A study file holds ``title``, ``thesis_section``, ``purpose``, ``analysis`` (one of
 :data:`crosswind_cli.study.analyses.ANALYSES`), ``config`` (a case config mapping; relative
@@ -18,23 +19,40 @@ from typing import Any
 
 import numpy as np
 
-from .. import __version__
-from ..config.loading import (
-    ConfigError,
-    config_sha256,
-    read_yaml_mapping,
-    resolved_yaml,
-    validate_case,
-)
+from ..atomic import write_text_atomic
+from ..case import Case
+from ..config.loading import config_sha256, read_yaml_mapping
 from ..config.models import CaseConfig
-from ..results.textfiles import write_text_atomic
+from ..config.units import kmh
+from ..errors import ConfigError
+from ..version import __version__
 from .analyses import ANALYSES
 from .report import StudyResult, render_note
 
 REQUIRED = ("title", "analysis", "config")
 
 
-def load_study(path: Path | str) -> tuple[dict[str, Any], CaseConfig, dict[str, Any]]:
+def load_study(path: Path | str) -> tuple[dict[str, Any], Case]:
+    """Read a study file and its base case (relative paths from the study's folder).
+
+    Parameters
+    ----------
+    path : str or Path
+        The study file (YAML).
+
+    Returns
+    -------
+    study : dict
+        The study's mapping, with its path under ``_path``.
+    case : Case
+        The validated base case of its ``config``.
+
+    Raises
+    ------
+    ConfigError
+        If the file cannot be read, lacks ``title``, ``analysis`` or ``config``, names an
+        unknown analysis, or its config is not a valid mapping.
+    """
     path = Path(path)
     study = read_yaml_mapping(path)
     for key in REQUIRED:
@@ -45,12 +63,25 @@ def load_study(path: Path | str) -> tuple[dict[str, Any], CaseConfig, dict[str, 
     raw = study["config"]
     if not isinstance(raw, dict):
         raise ConfigError(f"{path}: config: must be a mapping")
-    case = validate_case(raw, f"{path} (config)", path.parent)
+    case = Case.from_dict(raw, base_dir=path.parent, where=f"{path} (config)")
     study["_path"] = str(path)
-    return study, case, raw
+    return study, case
 
 
 def config_summary(case: CaseConfig) -> str:
+    """The set-up of a study's case as Markdown bullet points, for its note.
+
+    Parameters
+    ----------
+    case : CaseConfig
+        The case (with a vehicle).
+
+    Returns
+    -------
+    str
+        Vehicle and speed [km/h], aerodynamic set, road, wind [m/s, s], driver, time step [s]
+        and seed, and the bridge's model, damping and crossing when there is one.
+    """
     v = case.vehicle
     w = case.wind
     road = case.road
@@ -59,7 +90,7 @@ def config_summary(case: CaseConfig) -> str:
     road_text = road.kind if road.kind == "smooth" else f"ISO 8608 Class {road.roughness_class} {road.kind}"
     driver = (f"driver ({d.lambda1:g}, {d.lambda2:g}) with reaction time {d.reaction_time:g} s, steering ratio {d.steering_ratio:g}"
               if d.enabled else "no driver")
-    text = (f"- vehicle `{v.source}` at {v.speed * 3.6:.4g} km/h; aerodynamic set `{case.aerodynamics.vehicle.name}`\n"
+    text = (f"- vehicle `{v.source}` at {kmh(v.speed):.4g} km/h; aerodynamic set `{case.aerodynamics.vehicle.name}`\n"
             f"- road: {road_text}; wind from the {w.from_side}, mean {w.mean_speed:g} m/s, {gust}"
             f"{', turbulent' if w.turbulence is not None else ''}\n"
             f"- {driver}\n"
@@ -78,26 +109,59 @@ def config_summary(case: CaseConfig) -> str:
 
 
 def run_study(path: Path | str, jobs: int | None = None, note_path: Path | str | None = None) -> Path:
-    """Run a study and write its note; returns the note's path."""
+    """Run a study and write its note (and, by default, its reference summary).
+
+    Parameters
+    ----------
+    path : str or Path
+        The study file.
+    jobs : int, optional
+        Worker processes of the analysis's sweeps.
+    note_path : str or Path, optional
+        Where to write the note; by default studies/NAME.md next to the study file, with
+        the reference summary studies/NAME.reference.json (not written for another path).
+
+    Returns
+    -------
+    Path
+        The note's path.
+
+    Raises
+    ------
+    ConfigError
+        If the study file or its config is invalid.
+    OutputError
+        If the note or the reference cannot be written.
+    """
     path = Path(path)
-    study, case, raw = load_study(path)
+    study, case = load_study(path)
     started = time.perf_counter()
-    result: StudyResult = ANALYSES[study["analysis"]](case, raw, study.get("thesis") or {}, path.parent, jobs)
+    result: StudyResult = ANALYSES[study["analysis"]](case, study.get("thesis") or {}, jobs)
     elapsed = time.perf_counter() - started
-    text = resolved_yaml(case)
-    provenance = (f"cw {__version__}, config_sha256 `{config_sha256(text)}`, run time {elapsed:.1f} s on "
+    provenance = (f"cw {__version__}, config_sha256 `{case.sha256}`, run time {elapsed:.1f} s on "
                   f"{platform.machine()} ({platform.python_implementation()} {platform.python_version()}).")
-    note = render_note(study, result, study.get("setup") or config_summary(case), provenance)
+    note = render_note(study, result, study.get("setup") or config_summary(case.config), provenance)
     out = Path(note_path) if note_path else path.with_suffix(".md")
     write_text_atomic(out, note)
     if note_path is None:
-        write_text_atomic(reference_path(path), json.dumps(reference_of(result, text), indent=1, sort_keys=True,
+        write_text_atomic(reference_path(path), json.dumps(reference_of(result, case.resolved_yaml), indent=1, sort_keys=True,
                                                            default=_json_default) + "\n")
     return out
 
 
 def reference_path(study_path: Path | str) -> Path:
-    """The committed reference summary of a study: studies/NAME.reference.json."""
+    """The committed reference summary of a study.
+
+    Parameters
+    ----------
+    study_path : str or Path
+        The study file, studies/NAME.yaml.
+
+    Returns
+    -------
+    Path
+        studies/NAME.reference.json.
+    """
     p = Path(study_path)
     return p.with_name(p.stem + ".reference.json")
 
@@ -112,7 +176,21 @@ def _json_default(v: Any) -> Any:
 
 def reference_of(result: StudyResult, config_yaml: str) -> dict[str, Any]:
     """What `cw study check` compares: every comparison's cw value, every finding's verdict and
-    the analysis's summary."""
+    the analysis's summary.
+
+    Parameters
+    ----------
+    result : StudyResult
+        The analysis's result.
+    config_yaml : str
+        The resolved config of the study's case.
+
+    Returns
+    -------
+    dict
+        'config_sha256', 'comparisons' (quantity to cw value, in the quantity's unit),
+        'findings' (statement to bool) and 'summary' (JSON-able).
+    """
     return {
         "config_sha256": config_sha256(config_yaml),
         "comparisons": {c.quantity: c.cw for c in result.comparisons},
@@ -149,16 +227,37 @@ def _numbers_differ(a: Any, b: Any, rtol: float, atol: float, where: str, out: l
 def check_study(path: Path | str, result: StudyResult | None = None, jobs: int | None = 1) -> list[str]:
     """Compare a study's run with its committed reference; returns the regressions (empty:
     none). Tolerances from the study's ``check: {rtol, atol}`` (default 1e-6, 1e-12): the
-    runs are deterministic, so only floating-point noise between machines is allowed."""
+    runs are deterministic, so only floating-point noise between machines is allowed.
+
+    Parameters
+    ----------
+    path : str or Path
+        The study file.
+    result : StudyResult, optional
+        A result already computed; the study is run when None.
+    jobs : int, optional
+        Worker processes when it is run.
+
+    Returns
+    -------
+    list of str
+        One line per difference ('key: value, the reference value ...'); a changed resolved
+        config is one too.
+
+    Raises
+    ------
+    ConfigError
+        If the study is invalid or has no reference summary.
+    """
     path = Path(path)
-    study, case, _ = load_study(path)
+    study, case = load_study(path)
     ref_file = reference_path(path)
     if not ref_file.is_file():
         raise ConfigError(f"{ref_file}: no reference summary; `cw study run {path}` writes it")
     reference = json.loads(ref_file.read_text(encoding="utf-8"))
     if result is None:
         result = study_result(path, jobs)
-    now = reference_of(result, resolved_yaml(case))
+    now = reference_of(result, case.resolved_yaml)
     tol = study.get("check") or {}
     rtol, atol = float(tol.get("rtol", 1e-6)), float(tol.get("atol", 1e-12))
     problems: list[str] = []
@@ -170,6 +269,24 @@ def check_study(path: Path | str, result: StudyResult | None = None, jobs: int |
 
 
 def study_result(path: Path | str, jobs: int | None = 1) -> StudyResult:
-    """Run a study's analysis and return its result without writing a note (for tests)."""
-    study, case, raw = load_study(path)
-    return ANALYSES[study["analysis"]](case, raw, study.get("thesis") or {}, Path(path).parent, jobs)
+    """Run a study's analysis and return its result without writing a note (for tests).
+
+    Parameters
+    ----------
+    path : str or Path
+        The study file.
+    jobs : int, optional
+        Worker processes of the analysis's sweeps.
+
+    Returns
+    -------
+    StudyResult
+        The comparisons with the thesis, findings, tables and summary.
+
+    Raises
+    ------
+    ConfigError
+        If the study file or its config is invalid.
+    """
+    study, case = load_study(path)
+    return ANALYSES[study["analysis"]](case, study.get("thesis") or {}, jobs)

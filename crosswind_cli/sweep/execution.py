@@ -1,4 +1,5 @@
-"""Running many points in parallel with joblib, in a deterministic order.
+"""Running many points in parallel with joblib, in a deterministic order (the many runs of the
+parameter studies of thesis 4.7.2 and 8.6 and of the Monte Carlo of 9.2).
 
 Results come back in the order the points were given, whatever the number of workers or
 the backend, so that any ``--jobs`` gives identical results. Three joblib backends:
@@ -22,16 +23,27 @@ from collections.abc import Callable, Sequence
 from pathlib import Path
 from typing import Any
 
-import numpy as np
 from joblib import Parallel, delayed
 
-from ..config.loading import ConfigError
+from ..errors import ConfigError
 from ..simulation import simulate
+from ..values import jsonable
 from .points import Point
 
 
 def evaluate_point(point: Point) -> dict[str, Any]:
-    """Simulate one point and return its safety metrics (runs in a worker)."""
+    """Simulate one point and return its safety metrics (runs in a worker).
+
+    Parameters
+    ----------
+    point : Point
+        The point: its case, seed, base folder and road seed.
+
+    Returns
+    -------
+    dict
+        The run's point metrics (units as ``METRIC_UNITS``, plus comfort when enabled).
+    """
     result = simulate(point.case, seed=point.seed, base_dir=point.base_dir, road_seed=point.road_seed)
     return result.point_metrics()
 
@@ -56,7 +68,18 @@ def die_with_parent() -> None:
 
 
 def resolve_jobs(jobs: int | None) -> int:
-    """Workers to use: ``None`` or 0 means all cores; negative counts back from all cores."""
+    """Workers to use: ``None`` or 0 means all cores; negative counts back from all cores.
+
+    Parameters
+    ----------
+    jobs : int, optional
+        Requested workers: > 0 as given, None or 0 all cores, -1 all cores, -2 all but one...
+
+    Returns
+    -------
+    int
+        The number of workers, at least 1 for a negative request.
+    """
     n_cpu = os.cpu_count() or 1
     if jobs is None or jobs == 0:
         return n_cpu
@@ -68,20 +91,6 @@ def resolve_jobs(jobs: int | None) -> int:
 BACKENDS = ("threads", "processes", "dask")
 
 
-def _jsonable(metrics: dict[str, Any]) -> dict[str, Any]:
-    out = {}
-    for k, v in metrics.items():
-        if isinstance(v, (bool, np.bool_)):
-            out[k] = bool(v)
-        elif isinstance(v, (int, np.integer)) and not isinstance(v, bool):
-            out[k] = int(v)
-        elif isinstance(v, (float, np.floating)):
-            out[k] = float(v)
-        else:
-            out[k] = v
-    return out
-
-
 class Journal:
     """The points a sweep has finished, one JSON line each, appended as they come back, so
     that a sweep killed at any moment can resume (``--resume``) with only the missing points.
@@ -89,6 +98,25 @@ class Journal:
     The first line holds the resolved config's sha256; a journal of another config is
     refused. A line cut by the kill is ignored. Floats round-trip exactly (repr), so resumed
     results equal an uninterrupted run's.
+
+    Parameters
+    ----------
+    path : pathlib.Path or str
+        The journal file.
+    sha : str
+        sha256 of the resolved config.
+    resume : bool
+        Read an existing journal and continue it (``--resume``).
+    fresh : bool
+        An existing journal is to be discarded (``--fresh``, see `start_fresh`); it is not
+        refused.
+
+    Raises
+    ------
+    ConfigError
+        If the path is a folder; if a journal exists and neither ``resume`` nor ``fresh`` is
+        given; or, resuming, if the journal cannot be read, is not a cw journal, belongs to
+        another config or has a damaged line before its last.
     """
 
     VERSION = 1
@@ -158,6 +186,18 @@ class Journal:
         self._sync(force=True)
 
     def get(self, point: Point) -> dict[str, Any] | None:
+        """The recorded metrics of a point, or None.
+
+        Parameters
+        ----------
+        point : Point
+            The point; a record counts only if its id and seed match.
+
+        Returns
+        -------
+        dict or None
+            The metrics (counted in ``reused``), None when the journal lacks the point.
+        """
         hit = self.done.get(point.id)
         if hit is None or hit[0] != point.seed:
             return None
@@ -170,9 +210,18 @@ class Journal:
         return len(self.done) + self._new
 
     def record(self, point: Point, metrics: dict[str, Any]) -> None:
+        """Append a finished point (the file and its header are written with the first one).
+
+        Parameters
+        ----------
+        point : Point
+            The point (its id and seed are recorded).
+        metrics : dict
+            Its metrics; numpy scalars are stored as Python numbers.
+        """
         if self._fh is None:
             self._open()
-        self._fh.write(json.dumps({"id": point.id, "seed": point.seed, "metrics": _jsonable(metrics)}) + "\n")
+        self._fh.write(json.dumps({"id": point.id, "seed": point.seed, "metrics": jsonable(metrics, keep_nan=True)}) + "\n")
         self._new += 1
         self._sync()
 
@@ -184,7 +233,13 @@ class Journal:
             self._last_sync = now
 
     def close(self, remove: bool = False) -> None:
-        """Close the journal; ``remove`` it only once the output is safely in place."""
+        """Close the journal; ``remove`` it only once the output is safely in place.
+
+        Parameters
+        ----------
+        remove : bool
+            Delete the journal file after closing it.
+        """
         if self._fh is not None and not self._fh.closed:
             with contextlib.suppress(OSError):
                 self._sync(force=True)
@@ -193,7 +248,13 @@ class Journal:
             self.path.unlink(missing_ok=True)
 
     def start_fresh(self) -> int:
-        """Discard an existing journal (``--fresh``); returns the points it held."""
+        """Discard an existing journal (``--fresh``); returns the points it held.
+
+        Returns
+        -------
+        int
+            The number of records the journal held (0 when there was none).
+        """
         if not self.path.exists():
             return 0
         n = self._count_records()
@@ -213,6 +274,29 @@ def run_points(
     Points a ``journal`` already holds are not simulated again; new results are added to it
     as they come back. The ``dask`` backend needs a dask.distributed Client made current
     (``cw sweep --backend dask --scheduler ADDRESS`` does it), and uses all its workers.
+
+    Parameters
+    ----------
+    points : sequence of Point
+        The points.
+    jobs : int, optional
+        Workers (`resolve_jobs`); one job runs the points in the caller's thread.
+    progress : callable, optional
+        Called with 1 for every point finished (or taken from the journal).
+    backend : {"threads", "processes", "dask"}
+        joblib backend.
+    journal : Journal, optional
+        Finished points to reuse, and where new ones are recorded.
+
+    Returns
+    -------
+    list of dict
+        Each point's metrics (`evaluate_point`), in the order of ``points``.
+
+    Raises
+    ------
+    ValueError
+        For an unknown backend.
     """
     if backend not in BACKENDS:
         raise ValueError(f"backend must be one of {BACKENDS}, got {backend!r}")

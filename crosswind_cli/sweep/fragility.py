@@ -24,8 +24,9 @@ from typing import Any
 import numpy as np
 
 from ..assessment.safety import ASSESSED_STATUSES
-from ..config.loading import ConfigError
+from ..config.case import CaseSpec
 from ..config.models import CaseConfig, FragilitySweep
+from ..errors import ConfigError
 from ..seeds import point_seed
 from .points import (
     Point,
@@ -37,8 +38,31 @@ from .points import (
 )
 
 
-def plan_fragility(case: CaseConfig, raw: dict[str, Any], where: str, base_dir) -> list[Point]:
-    """Every realisation's point, in the order (vehicle speed, wind speed, realisation)."""
+def plan_fragility(spec: CaseSpec) -> list[Point]:
+    """Every realisation's point, in the order (vehicle speed, wind speed, realisation).
+
+    Parameters
+    ----------
+    spec : CaseSpec
+        A case with a ``fragility`` sweep.
+
+    Returns
+    -------
+    list of Point
+        Per vehicle speed [m/s], wind value and realisation r: the point with the seed of
+        ``<id>;realisation=r``, the road's seed the case's own unless ``vary_road``.
+
+    Raises
+    ------
+    ConfigError
+        If the wind path is vehicle.speed, the sweep is too large, a value or point is
+        invalid, or the time step is beyond the stability limit.
+
+    References
+    ----------
+    Thesis 9.2, recommendation 4.
+    """
+    case, where, base_dir = spec.config, spec.where, spec.base_dir
     sweep = case.sweep
     assert isinstance(sweep, FragilitySweep)
     if sweep.wind.path == "vehicle.speed":
@@ -51,8 +75,7 @@ def plan_fragility(case: CaseConfig, raw: dict[str, Any], where: str, base_dir) 
     points = []
     for v in sweep.vehicle_speeds:
         for w in winds:
-            base = make_point(raw, (("vehicle.speed", float(v)), (sweep.wind.path, w)), where, base_dir, case.seed,
-                              "common")
+            base = make_point(spec, (("vehicle.speed", float(v)), (sweep.wind.path, w)))
             for r in range(sweep.realisations):
                 values = (*base.values, ("realisation", r))
                 seed = point_seed(case.seed, f"{base.id};realisation={r}")
@@ -63,7 +86,29 @@ def plan_fragility(case: CaseConfig, raw: dict[str, Any], where: str, base_dir) 
 
 
 def clopper_pearson(k: np.ndarray, n: int, confidence: float) -> tuple[np.ndarray, np.ndarray]:
-    """Exact binomial interval of k successes in n trials [-]."""
+    """Exact binomial interval of k successes in n trials [-].
+
+    lower = B^-1(a/2; k, n - k + 1) (0 for k = 0) and upper = B^-1(1 - a/2; k + 1, n - k) (1 for
+    k = n), B^-1 the beta distribution's quantile function and a = 1 - confidence.
+
+    Parameters
+    ----------
+    k : array_like
+        Successes [-].
+    n : int or array_like
+        Trials [-], >= 1, broadcast against ``k``.
+    confidence : float
+        Two-sided confidence level [-], e.g. 0.95.
+
+    Returns
+    -------
+    lower, upper : numpy.ndarray
+        Bounds of the interval on the probability [-].
+
+    References
+    ----------
+    Clopper and Pearson (1934), Biometrika 26.
+    """
     from scipy.stats import beta
 
     k = np.asarray(k, dtype=float)
@@ -75,7 +120,34 @@ def clopper_pearson(k: np.ndarray, n: int, confidence: float) -> tuple[np.ndarra
 
 def fit_lognormal(x: np.ndarray, k: np.ndarray, n) -> tuple[float, float, str]:
     """Maximum-likelihood lognormal fragility (theta, beta, status) of k failures in n trials
-    at intensities x (positive). Status: 'fitted', 'no_failures', 'all_fail'."""
+    at intensities x (positive). Status: 'fitted', 'no_failures', 'all_fail'.
+
+    Maximises sum k ln Phi(z) + (n - k) ln(1 - Phi(z)), z = ln(x / theta) / beta, by
+    Nelder-Mead from three starting dispersions; points with x <= 0 are dropped.
+
+    Parameters
+    ----------
+    x : array_like
+        Intensities, here mean wind speeds [m/s] (or the unit of the swept wind key).
+    k : array_like
+        Failures at each intensity [-].
+    n : int or array_like
+        Trials at each intensity [-], > 0.
+
+    Returns
+    -------
+    theta : float
+        Median [unit of ``x``]; NaN unless fitted.
+    beta : float
+        Dispersion, the standard deviation of ln U [-]; NaN unless fitted.
+    status : str
+        'fitted', 'no_failures' (no failure at all) or 'all_fail' (every trial fails).
+
+    References
+    ----------
+    Baker (2015), Efficient analytical fragility function fitting using dynamic structural
+    analysis, Earthquake Spectra 31 (maximum likelihood on binomial counts).
+    """
     from scipy.optimize import minimize
     from scipy.stats import norm
 
@@ -109,7 +181,37 @@ def fit_lognormal(x: np.ndarray, k: np.ndarray, n) -> tuple[float, float, str]:
 
 
 def aggregate(case: CaseConfig, points: list[Point], metrics: list[dict[str, Any]]) -> dict[str, Any]:
-    """The fragility table of a finished (or merged) fragility sweep."""
+    """The fragility table of a finished (or merged) fragility sweep.
+
+    Parameters
+    ----------
+    case : CaseConfig
+        The case with the ``fragility`` sweep.
+    points : list of Point
+        Every realisation's point.
+    metrics : list of dict
+        Their metrics, in the order of ``points``.
+
+    Returns
+    -------
+    dict
+        ``winds`` [unit of the wind key, m/s for a speed], ``vehicle_speeds`` [m/s], counts
+        ``n_valid``, ``n_lost``, ``n_failed`` per (vehicle speed, wind) [-], and per criterion
+        (and 'lost': the probability of being lost before the window among the realisations
+        that did not fail numerically) the failures [-], probability k / n, Clopper-Pearson
+        bounds [-], the lognormal median theta [unit of the wind], dispersion beta [-], fit
+        status, and ``wind_at`` each probability level, U_p = theta exp(beta Phi^-1(p)).
+
+    Raises
+    ------
+    ValueError
+        If a (vehicle speed, wind) pair lacks a realisation or has one too many.
+
+    References
+    ----------
+    Thesis 9.2, recommendation 4; Clopper-Pearson interval; lognormal fragility fitted by
+    maximum likelihood (Baker 2015).
+    """
     sweep = case.sweep
     winds = [float(w) for w in parameter_values(sweep.wind, "sweep.wind")]
     speeds = [float(v) for v in sweep.vehicle_speeds]

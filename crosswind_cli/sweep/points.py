@@ -1,4 +1,5 @@
-"""Sweep points: swept values, stable human-readable point ids, per-point configs.
+"""Sweep points: swept values, stable human-readable point ids, per-point configs (the
+parameter studies of thesis 4.7.2, 4.7.3 and 8.6).
 
 A point is an ordered mapping of dotted config paths to SI values. Its id lists them as
 ``path=value`` joined by ``;`` with vehicle speeds in km/h, e.g.
@@ -8,15 +9,16 @@ run in, and in ``per_point`` seed mode it determines the point's random seed.
 
 from __future__ import annotations
 
-import copy
 import math
 from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
 
-from ..config.loading import ConfigError, check_key_path, set_dotted, validate_case
+from ..config.case import CaseSpec
+from ..config.loading import check_key_path
 from ..config.models import CaseConfig, SweepParameter, ValueRange
-from ..config.units import parse_speed
+from ..config.units import kmh, parse_speed
+from ..errors import ConfigError
 from ..seeds import point_seed
 
 SPEED_PATHS = {"vehicle.speed"}
@@ -40,6 +42,29 @@ def range_values(rng: ValueRange, path: str, where: str, max_values: int = MAX_R
 
     ``where`` is the key path of the range itself, prefixed by the file, e.g.
     ``configs/x.yaml: sweep.vehicle_speed``.
+
+    Parameters
+    ----------
+    rng : ValueRange
+        start, stop and step [unit of the swept key; speed strings such as "20 km/h"].
+    path : str
+        Dotted config path the range sweeps (e.g. "vehicle.speed").
+    where : str
+        Where the range is, for messages.
+    max_values : int
+        Most values allowed [-].
+
+    Returns
+    -------
+    list of float
+        start, start + step, ... up to stop (within 1e-9 of a step) [SI unit of the key;
+        speeds in m/s].
+
+    Raises
+    ------
+    ConfigError
+        If a bound or the step is not a finite number or speed, the step is not positive,
+        stop < start, or the range holds more than ``max_values`` values.
     """
     start = _to_number(rng.start, path, f"{where}.start")
     stop = _to_number(rng.stop, path, f"{where}.stop")
@@ -53,7 +78,30 @@ def range_values(rng: ValueRange, path: str, where: str, max_values: int = MAX_R
 
 def range_count(rng: ValueRange, path: str, where: str, numbers=None) -> int:
     """How many values an inclusive range holds, counted without building them (so that a
-    step of 1e-9 is refused at once, not after filling the memory)."""
+    step of 1e-9 is refused at once, not after filling the memory).
+
+    Parameters
+    ----------
+    rng : ValueRange
+        start, stop and step [unit of the swept key; speed strings accepted].
+    path : str
+        Dotted config path the range sweeps.
+    where : str
+        Where the range is, for messages.
+    numbers : (float, float, float), optional
+        start, stop, step already converted to SI; read from ``rng`` when None.
+
+    Returns
+    -------
+    int
+        floor((stop - start) / step + 1e-9) + 1 [-].
+
+    Raises
+    ------
+    ConfigError
+        If a bound or the step is not a finite number, the step is not positive, stop <
+        start, or the range holds more than 10^12 values.
+    """
     if numbers is None:
         numbers = tuple(_to_number(getattr(rng, k), path, f"{where}.{k}") for k in ("start", "stop", "step"))
     start, stop, step = numbers
@@ -73,7 +121,27 @@ def range_count(rng: ValueRange, path: str, where: str, numbers=None) -> int:
 
 
 def parameter_values(param: SweepParameter, where: str) -> list[Any]:
-    """The values of one swept parameter, after checking that its path is a config key."""
+    """The values of one swept parameter, after checking that its path is a config key.
+
+    Parameters
+    ----------
+    param : SweepParameter
+        The parameter: its dotted ``path`` and either ``values`` or a ``range``.
+    where : str
+        Where the parameter is, for messages.
+
+    Returns
+    -------
+    list
+        The values, speed strings converted to m/s, other values as given [SI unit of the
+        key].
+
+    Raises
+    ------
+    ConfigError
+        If the path is not a config key, a value is a bad speed string or not finite, or the
+        range is invalid (`range_values`).
+    """
     try:
         check_key_path(param.path)
     except ConfigError as exc:
@@ -89,9 +157,23 @@ def parameter_values(param: SweepParameter, where: str) -> list[Any]:
 
 
 def format_value(path: str, value: Any) -> str:
-    """Canonical text of a swept value in a point id."""
+    """Canonical text of a swept value in a point id.
+
+    Parameters
+    ----------
+    path : str
+        Dotted config path of the value.
+    value : object
+        The value [SI; vehicle speeds in m/s].
+
+    Returns
+    -------
+    str
+        Vehicle speeds in km/h ("100 km/h"), floats with 10 significant digits, anything
+        else as ``str``.
+    """
     if path in SPEED_PATHS and isinstance(value, int | float):
-        return f"{value * 3.6:.10g} km/h"
+        return f"{kmh(value):.10g} km/h"
     if isinstance(value, float):
         return f"{value:.10g}"
     return str(value)
@@ -99,7 +181,21 @@ def format_value(path: str, value: Any) -> str:
 
 @dataclass(frozen=True)
 class Point:
-    """One sweep point: its swept values (SI), id and validated case."""
+    """One sweep point: its swept values (SI), id and validated case.
+
+    Attributes
+    ----------
+    values : tuple of (str, object)
+        The swept (dotted path, value) pairs, in the sweep's order [SI; speeds in m/s].
+    case : CaseConfig
+        The validated case of the point.
+    seed : int
+        The point's random seed [-].
+    base_dir : pathlib.Path, optional
+        The config's folder, for relative bridge-file paths.
+    road_seed : int, optional
+        The road's own seed when it differs from the point's (fragility) [-].
+    """
 
     values: tuple[tuple[str, Any], ...]
     case: CaseConfig
@@ -109,29 +205,74 @@ class Point:
 
     @property
     def id(self) -> str:
+        """The point id (`point_id` of ``values``)."""
         return point_id(self.values)
 
 
 def point_id(values: tuple[tuple[str, Any], ...]) -> str:
+    """The stable, human-readable id of a point.
+
+    Parameters
+    ----------
+    values : tuple of (str, object)
+        The swept (dotted path, value) pairs [SI; speeds in m/s].
+
+    Returns
+    -------
+    str
+        ``path=value`` pairs (`format_value`) joined by ``;``, e.g.
+        ``wind.gust.speed=30;vehicle.speed=100 km/h``.
+    """
     return ";".join(f"{path}={format_value(path, v)}" for path, v in values)
 
 
-def make_point(
-    raw: dict[str, Any], values: tuple[tuple[str, Any], ...], where: str, base_dir: Path | None, root_seed: int, seed_mode: str
-) -> Point:
-    """Apply the swept values to the raw config and validate the point's case."""
-    data = copy.deepcopy(raw)
-    data.pop("sweep", None)
-    for path, v in values:
-        set_dotted(data, path, v)
+def make_point(spec: CaseSpec, values: tuple[tuple[str, Any], ...]) -> Point:
+    """The sweep point of ``values``: the case with them set (without its ``sweep:``),
+    validated, and its seed (the case's own in ``common`` seed mode, else from the point id).
+
+    Parameters
+    ----------
+    spec : CaseSpec
+        The sweep's case.
+    values : tuple of (str, object)
+        The swept (dotted path, value) pairs [SI; speeds in m/s].
+
+    Returns
+    -------
+    Point
+
+    Raises
+    ------
+    ConfigError
+        If the case with the values set is not valid.
+    """
     pid = point_id(values)
-    case = validate_case(data, f"{where} (sweep point {pid})", base_dir)
-    seed = root_seed if seed_mode == "common" else point_seed(root_seed, pid)
-    return Point(values=values, case=case, seed=seed, base_dir=base_dir)
+    case = spec.with_values(values, f"{spec.where} (sweep point {pid})").config
+    root = spec.config
+    seed = root.seed if root.seed_mode == "common" else point_seed(root.seed, pid)
+    return Point(values=values, case=case, seed=seed, base_dir=spec.base_dir)
 
 
 def parameter_count(param: SweepParameter, where: str) -> int:
-    """How many values a swept parameter has, without building a range."""
+    """How many values a swept parameter has, without building a range.
+
+    Parameters
+    ----------
+    param : SweepParameter
+        The parameter.
+    where : str
+        Where the parameter is, for messages.
+
+    Returns
+    -------
+    int
+        The number of values [-].
+
+    Raises
+    ------
+    ConfigError
+        For an invalid range (`range_count`).
+    """
     if param.values is not None:
         return len(param.values)
     assert param.range is not None
@@ -139,7 +280,24 @@ def parameter_count(param: SweepParameter, where: str) -> int:
 
 
 def check_sweep_size(count: int, limit: int, what: str, where: str) -> None:
-    """Refuse a sweep of more than ``limit`` points, naming both (sweep.max_points raises it)."""
+    """Refuse a sweep of more than ``limit`` points, naming both (sweep.max_points raises it).
+
+    Parameters
+    ----------
+    count : int
+        Points the sweep would run [-].
+    limit : int
+        ``sweep.max_points`` [-].
+    what : str
+        How the count comes about, for the message (e.g. "3 x 4 values").
+    where : str
+        The config, for the message.
+
+    Raises
+    ------
+    ConfigError
+        If ``count`` > ``limit``.
+    """
     if count > limit:
         raise ConfigError(f"{where}: sweep: {what} make {count} points, more than sweep.max_points = {limit}; "
                           "raise sweep.max_points to run it (at a few hundredths of a second per point and core)")
@@ -147,7 +305,24 @@ def check_sweep_size(count: int, limit: int, what: str, where: str) -> None:
 
 def check_time_steps(points: list[Point], where: str) -> None:
     """Refuse a sweep whose time step is beyond the vehicle's RK4 stability limit, before
-    anything runs (checked at the lowest and highest vehicle speed of the plan)."""
+    anything runs (checked at the lowest and highest vehicle speed of the plan).
+
+    Parameters
+    ----------
+    points : list of Point
+        The planned points; those without a vehicle are skipped.
+    where : str
+        The config, for the message.
+
+    Raises
+    ------
+    ConfigError
+        If ``simulation.time_step`` [s] exceeds the stability limit at either speed.
+
+    References
+    ----------
+    Thesis 4.6.1 (the fourth-order Runge-Kutta integration of the vehicle model).
+    """
     from ..vehicle.simulate import check_time_step
 
     with_vehicle = [p for p in points if p.case.vehicle is not None]

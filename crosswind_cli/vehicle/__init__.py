@@ -1,1 +1,2 @@
-"""The road vehicle (thesis 4.2-4.5): parameters -> arrays, the RK4 kernel, its static equilibrium and stability limit."""
+"""The road vehicle (thesis 4.2-4.6): parameters -> arrays, the RK4 kernel, its static
+equilibrium and stability limit."""

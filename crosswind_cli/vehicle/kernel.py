@@ -16,15 +16,57 @@ Implements thesis 4.2 to 4.5:
 * the delayed driver (4.52), with the delay exact on the time grid;
 * on a bridge deck (thesis 6.2, 6.6.2): the surface under each tyre is the roughness plus
   the deck's vertical displacement plus the lateral offset times its rotation, interpolated
-  with the beam's shape functions (6.29 to 6.31, :func:`deck_surface`); the contact point's
-  velocity enters the tyre's normal force and slip angle (6.8 to 6.10, 6.32 to 6.34); the
-  tyre forces on the deck are recorded for the bridge (6.28).
+  with the beam's shape functions (6.29 to 6.31,
+  :func:`~crosswind_cli.bridge.deck_surface.deck_surface`); the contact point's velocity
+  enters the tyre's normal force and slip angle (6.8 to 6.10, 6.32 to 6.34); the tyre
+  forces on the deck are recorded for the bridge (6.28).
 
 Everything works on plain float64 arrays laid out as in :mod:`crosswind_cli.vehicle.layout`.
 The wheel equations use the exact absolute acceleration of the wheel centre in the rotating
 body frame (transport, centripetal and Coriolis terms); the body equations contain no
 wheel accelerations, so body accelerations are computed first and the wheel accelerations
 follow explicitly (no coupled mass matrix is needed).
+
+The right-hand side :func:`vehicle_rhs` is put together from one function per physical part,
+in this order (the parts of this module with ``inline="always"`` are inlined by numba, no
+call at run time; the wind, road, deck and tower look-ups are called as before):
+
+* :func:`earth_to_vehicle`: the transformation T_ve, earth -> body axes (4.4);
+* :func:`lateral_wind`, :func:`vertical_wind`: the wind at the cg, mean, gust and
+  turbulence (thesis section 4.3);
+* :func:`relative_wind`: the wind relative to the moving body in body axes (4.36, 4.37);
+* :func:`coefficient_set`: the ground's or, on a deck, the deck's coefficient set (6.25,
+  Table 6.4);
+* :func:`wind_angles`: relative wind speed, yaw and incidence (4.38 to 4.40);
+* :func:`aerodynamic_coefficients`: the five load coefficients at that yaw and incidence
+  (4.41 to 4.43); ``aerodynamics.tower_shielding.tower_shielding``: their ratios near a
+  tower (8.4 to 8.8);
+* :func:`aerodynamic_loads`: forces and moments on the body (4.41 to 4.43), shielded (8.5);
+* :func:`gravity_loads`: the body's weight in body axes (4.4);
+* :func:`suspension_loads`: the suspension forces' reactions on the body (4.12);
+* :func:`body_accelerations`: Newton-Euler equations of the body (4.13 to 4.16);
+* :func:`body_kinematics`: Euler-angle rates (4.6) and the cg's earth velocity (4.1);
+* :func:`axle_frame`: the wheel frame (WCS) of an axle, with steer and camber (4.18, 4.19);
+* :func:`wheel_centre`: position and velocity of a wheel centre (4.17);
+* ``road.surface.road_height`` and :func:`~crosswind_cli.bridge.deck_surface.deck_surface`:
+  the surface under the tyre, the roughness plus on a bridge the deck's displacement and
+  velocity (6.29 to 6.31);
+* :func:`tyre_normal_force`: normal force with lift-off (4.20, 4.21), on a deck with the
+  contact point's vertical velocity (6.32, 6.33);
+* :func:`tyre_lateral_force`: slip angle of the velocity relative to the contact point
+  (4.23, 6.8 to 6.10, 6.34) and the Dugoff force (4.24 to 4.26);
+* :func:`wheel_accelerations`: a wheel's lateral and vertical equations of motion relative
+  to the body (4.27, 4.28);
+* :func:`record_wheel`, :func:`record_body`, :func:`record_towers`,
+  :func:`seat_acceleration`: the output channels, with the tyres' forces on the deck (6.28),
+  the shielding applied (8.4 to 8.8) and the acceleration at the driver's seat.
+
+The parts take vectors as tuples of floats and arrays only where they need them. Numba
+counts the references of an array passed to an inlined function and takes the pair out
+again only where no branch or call lies between; where one would, the caller reads the
+values and passes scalars (the tyre parameters, the road and deck look-ups made in
+:func:`vehicle_rhs` itself), so that the compiled :func:`vehicle_rhs` counts no references
+beyond those of its own arguments (checked on its LLVM IR).
 """
 
 from __future__ import annotations
@@ -35,117 +77,9 @@ import numpy as np
 from numba import njit
 
 from ..aerodynamics.tower_shielding import tower_shielding
-from ..bridge.shape_functions import hermite_cubic, hermite_cubic_slope
+from ..bridge.deck_surface import deck_surface
 from ..road.surface import road_height
-from .layout import (
-    C_L,
-    C_P,
-    C_R,
-    C_S,
-    C_Y,
-    D_DECK_AERO,
-    D_LANE_Y,
-    D_LENGTH,
-    D_ON,
-    D_SURFACE_DZ,
-    D_X0,
-    END_COMPLETED,
-    END_LEFT_ROAD,
-    END_NON_FINITE,
-    END_ROLLED_OVER,
-    N_DECK_GEOM,
-    N_OUT,
-    N_STATE,
-    N_WINDOW_COLS,
-    O_DECK_FY,
-    O_DECK_FZ,
-    O_DECK_Z,
-    O_FY,
-    O_FZ,
-    O_INT_Y,
-    O_ON_DECK,
-    O_PITCH,
-    O_ROLL,
-    O_SEAT_AY,
-    O_SEAT_AZ,
-    O_SR,
-    O_STEER,
-    O_T,
-    O_U_REL,
-    O_VY_EARTH,
-    O_VZ_EARTH,
-    O_WIND_Y,
-    O_X,
-    O_XW,
-    O_Y,
-    O_YAW,
-    O_YAW_WIND,
-    O_YW,
-    O_Z,
-    O_ZVT,
-    O_ZW,
-    P_AF,
-    P_CLZ,
-    P_COEF,
-    P_CUY,
-    P_CUZ,
-    P_CY,
-    P_DCOEF,
-    P_DECK_COEF,
-    P_DECK_DCOEF,
-    P_DECK_YAW_MIN,
-    P_DELAY_STEPS,
-    P_DRIVER_ON,
-    P_FIELD_ON,
-    P_G,
-    P_GUST_OFF,
-    P_GUST_ON,
-    P_GUST_SPEED,
-    P_H1,
-    P_HA,
-    P_IINV,
-    P_IXX,
-    P_IXZ,
-    P_IYY,
-    P_IZZ,
-    P_KLZ,
-    P_KUY,
-    P_KUZ,
-    P_LAMBDA1,
-    P_LAMBDA2,
-    P_LAMBDA3,
-    P_LATERAL_LIMIT,
-    P_LV,
-    P_MASS,
-    P_MU,
-    P_MW,
-    P_PRELOAD,
-    P_RHO,
-    P_ROLL_LIMIT,
-    P_SEAT,
-    P_SPEED,
-    P_STEER_RATIO,
-    P_TARGET_Y,
-    P_TOWERS,
-    P_WIND_MEAN,
-    P_WIND_ONSET,
-    P_WIND_RAMP,
-    P_WIND_SIDE,
-    P_WIND_VERT,
-    P_XW,
-    P_YAW_MIN,
-    P_YW,
-    S_ROLL,
-    S_WHEEL0,
-    S_Y,
-    W_RX,
-    W_RY,
-    W_UZ,
-    W_VRX,
-    W_VRY,
-    W_VUY,
-    W_VUZ,
-)
+from . import layout as L
 
 
 @njit(cache=True, inline="always", error_model="numpy")
@@ -174,7 +108,7 @@ def earth_to_vehicle(phi, theta, psi):
 @njit(cache=True, error_model="numpy")
 def _poly(p, base, k, x):
     """Cubic c0 + c1 x + c2 x^2 + c3 x^3 with constants p[base + 4k : base + 4k + 4]."""
-    j = base + 4 * k
+    j = base + L.N_POLY * k
     return p[j] + x * (p[j + 1] + x * (p[j + 2] + x * p[j + 3]))
 
 
@@ -216,24 +150,24 @@ def lateral_wind(t, x, p, wind_u, wind_geom):
     bilinearly on its grid ``wind_geom = (x0, dx, t0, dt)``; signed by the wind's side.
     """
     u = 0.0
-    if t >= p[P_WIND_ONSET]:
-        u = p[P_WIND_MEAN]
-        if p[P_WIND_RAMP] > 0.0 and t < p[P_WIND_ONSET] + p[P_WIND_RAMP]:
-            u *= (t - p[P_WIND_ONSET]) / p[P_WIND_RAMP]
-        if p[P_FIELD_ON] > 0.0:
+    if t >= p[L.P_WIND_ONSET]:
+        u = p[L.P_WIND_MEAN]
+        if p[L.P_WIND_RAMP] > 0.0 and t < p[L.P_WIND_ONSET] + p[L.P_WIND_RAMP]:
+            u *= (t - p[L.P_WIND_ONSET]) / p[L.P_WIND_RAMP]
+        if p[L.P_FIELD_ON] > 0.0:
             u += _field(t, x, wind_u, wind_geom)
-    if p[P_GUST_ON] <= t < p[P_GUST_OFF]:
-        u += p[P_GUST_SPEED]
-    return p[P_WIND_SIDE] * u
+    if p[L.P_GUST_ON] <= t < p[L.P_GUST_OFF]:
+        u += p[L.P_GUST_SPEED]
+    return p[L.P_WIND_SIDE] * u
 
 
 @njit(cache=True, error_model="numpy")
 def vertical_wind(t, x, p, wind_w, wind_geom):
     """Vertical wind (upward positive) at time t and road position x [m/s]."""
     w = 0.0
-    if t >= p[P_WIND_ONSET]:
-        w = p[P_WIND_VERT]
-        if p[P_FIELD_ON] > 0.0:
+    if t >= p[L.P_WIND_ONSET]:
+        w = p[L.P_WIND_VERT]
+        if p[L.P_FIELD_ON] > 0.0:
             w += _field(t, x, wind_w, wind_geom)
     return w
 
@@ -256,66 +190,449 @@ def grid_cell(f, n):
 
 @njit(cache=True, error_model="numpy")
 def _field(t, x, field, geom):
-    ix, ix1, wx = grid_cell((x - geom[0]) / geom[1], field.shape[0])
-    it, it1, wt = grid_cell((t - geom[2]) / geom[3], field.shape[1])
+    ix, ix1, wx = grid_cell((x - geom[L.WG_X0]) / geom[L.WG_DX], field.shape[0])
+    it, it1, wt = grid_cell((t - geom[L.WG_T0]) / geom[L.WG_DT], field.shape[1])
     return (
         (1.0 - wx) * ((1.0 - wt) * field[ix, it] + wt * field[ix, it1])
         + wx * ((1.0 - wt) * field[ix1, it] + wt * field[ix1, it1])
     )
 
 
-@njit(cache=True, error_model="numpy")
-def deck_surface(wx, win, xd, yd, dz):
-    """Deck motion at a point of the road surface from the nodal values around it.
+# ---------------- the parts of vehicle_rhs ----------------
+# Vectors travel as tuples of floats (no arrays, no reference counting): T the 9 entries of
+# T_ve row by row, v = (V, vy, vz) the body velocity and w = (wx, wy, wz) the body rates in
+# VCS, acc = (acy, acz, dwx, dwy, dwz) the cg's absolute acceleration along body y, z and
+# the angular acceleration, frame = (xx, xy, xz, yx, yy, yz, zy, zz) an axle's wheel frame.
 
-    Parameters
-    ----------
-    wx : ndarray (n,)
-        Positions along the deck of the window's nodes [m], increasing.
-    win : ndarray (n, 8)
-        Their uy, uz [m], rx, ry [rad] and the rates of these (layout.W_*).
-    xd, yd : float
-        Point along the deck [m] and laterally from its axis [m] (Y of the deck's axes).
-    dz : float
-        Height of the road surface above the deck's axis [m].
+
+@njit(cache=True, inline="always", error_model="numpy")
+def relative_wind(UY, UZ, v, T):
+    """The wind relative to the moving body in body axes [m/s] (thesis 4.36, 4.37): the
+    earth-frame wind (0, UY, UZ) at the cg [m/s] transformed with T_ve, less the body
+    velocity ``v``."""
+    V, vy, vz = v
+    _, t01, t02, _, t11, t12, _, t21, t22 = T
+    # wind in body axes (4.36) minus body velocity (4.37)
+    uxe = t01 * UY + t02 * UZ - V
+    uye = t11 * UY + t12 * UZ - vy
+    uze = t21 * UY + t22 * UZ - vz
+    return uxe, uye, uze
+
+
+@njit(cache=True, inline="always", error_model="numpy")
+def coefficient_set(deck_set):
+    """Where in the parameters the aerodynamic coefficients are: the polynomials' and their
+    incidence derivatives' base and the yaw range (clip limits, rad -> table unit factor).
+    ``deck_set``: the set of the vehicle on a bridge deck (6.25, Table 6.4)."""
+    if deck_set:
+        return L.P_DECK_COEF, L.P_DECK_DCOEF, L.P_DECK_YAW_MIN, L.P_DECK_YAW_MAX, L.P_DECK_YAW_SCALE
+    return L.P_COEF, L.P_DCOEF, L.P_YAW_MIN, L.P_YAW_MAX, L.P_YAW_SCALE
+
+
+@njit(cache=True, inline="always", error_model="numpy")
+def wind_angles(uxe, uye, uze, yaw_min, yaw_max, yaw_scale):
+    """Speed and angles of the relative wind (uxe, uye, uze) in body axes [m/s] (thesis
+    4.38 to 4.40).
 
     Returns
     -------
-    found : bool
-        False when the point lies outside the window (no deck contribution).
-    zb, dzb_dx, dzb_dy, dzb_dt : float
-        Vertical displacement of the surface (6.30) [m], its slopes [-] and its rate at the
-        fixed point [m/s].
-    vdy : float
-        Lateral velocity of the surface point (6.34b) [m/s].
-
-    Notes
-    -----
-    The vertical displacement of the axis is the beam's cubic Hermite interpolation of the
-    two end nodes' uz and slope -ry (6.31a); the rotation rx and the lateral displacement
-    are interpolated linearly (6.31b). A rotation rx about the axis moves a point at
-    (yd, dz) by (-dz rx, yd rx).
+    ure2, ure : float
+        Relative wind speed squared [m^2/s^2] and relative wind speed [m/s].
+    yaw_rad : float
+        Relative-wind yaw angle [rad].
+    alpha : float
+        The yaw angle alpha_w in the coefficient table's unit (``yaw_scale`` per rad),
+        clipped to [yaw_min, yaw_max].
+    beta : float
+        Incidence [rad], from below positive.
+    side : float
+        Lateral share of the crossflow, cos(beta) signed by the side [-] (0 without
+        lateral relative wind).
     """
-    n = wx.shape[0]
-    if n < 2 or xd < wx[0] or xd > wx[n - 1]:
-        return False, 0.0, 0.0, 0.0, 0.0, 0.0
-    k = 0
-    while k < n - 2 and xd > wx[k + 1]:
-        k += 1
-    le = wx[k + 1] - wx[k]
-    xi = (xd - wx[k]) / le
-    h1, h2, h3, h4 = hermite_cubic(xi, le)
-    g1, g2, g3, g4 = hermite_cubic_slope(xi, le)
-    a = win[k]
-    b = win[k + 1]
-    uz = h1 * a[W_UZ] - h2 * a[W_RY] + h3 * b[W_UZ] - h4 * b[W_RY]
-    duz = g1 * a[W_UZ] - g2 * a[W_RY] + g3 * b[W_UZ] - g4 * b[W_RY]
-    vuz = h1 * a[W_VUZ] - h2 * a[W_VRY] + h3 * b[W_VUZ] - h4 * b[W_VRY]
-    rx = (1.0 - xi) * a[W_RX] + xi * b[W_RX]
-    drx = (b[W_RX] - a[W_RX]) / le
-    vrx = (1.0 - xi) * a[W_VRX] + xi * b[W_VRX]
-    vuy = (1.0 - xi) * a[W_VUY] + xi * b[W_VUY]
-    return True, uz + yd * rx, duz + yd * drx, rx, vuz + yd * vrx, vuy - dz * vrx
+    ure2 = uxe * uxe + uye * uye + uze * uze
+    ure = math.sqrt(ure2)
+    lat = math.sqrt(uye * uye + uze * uze)
+    yaw_rad = math.atan2(lat, -uxe)
+    alpha = yaw_rad * yaw_scale  # yaw (4.39), in the table's unit
+    if alpha < yaw_min:
+        alpha = yaw_min
+    elif alpha > yaw_max:
+        alpha = yaw_max
+    beta = math.atan2(uze, abs(uye))  # incidence (4.40), from below positive
+    # lateral share of the crossflow, cos(beta) signed by the side (docs/assumptions.md):
+    # S, Y and R follow the lateral relative wind and vanish, continuously, without it
+    side = uye / lat if lat > 0.0 else 0.0
+    return ure2, ure, yaw_rad, alpha, beta, side
+
+
+@njit(cache=True, inline="always", error_model="numpy")
+def aerodynamic_coefficients(p, cb, db, alpha, beta):
+    """Aerodynamic coefficients (C_S, C_L, C_P, C_Y, C_R) [-] at yaw ``alpha`` (table unit)
+    and incidence ``beta`` [rad] (thesis 4.41 to 4.43): cubics in alpha at ``p[cb:]`` plus
+    beta times the cubics of their incidence derivatives at ``p[db:]``; the side-dependent
+    ones (S, Y, R) less their value at zero yaw, odd in the lateral wind
+    (docs/assumptions.md)."""
+    cS = _poly(p, cb, L.C_S, alpha) - p[cb + L.N_POLY * L.C_S] + _poly(p, db, L.C_S, alpha) * beta
+    cL = _poly(p, cb, L.C_L, alpha) + _poly(p, db, L.C_L, alpha) * beta
+    cP = _poly(p, cb, L.C_P, alpha) + _poly(p, db, L.C_P, alpha) * beta
+    cY = _poly(p, cb, L.C_Y, alpha) - p[cb + L.N_POLY * L.C_Y] + _poly(p, db, L.C_Y, alpha) * beta
+    cR = _poly(p, cb, L.C_R, alpha) - p[cb + L.N_POLY * L.C_R] + _poly(p, db, L.C_R, alpha) * beta
+    return cS, cL, cP, cY, cR
+
+
+@njit(cache=True, inline="always", error_model="numpy")
+def aerodynamic_loads(rho, af, lv, ure2, side, coef, towers, sr):
+    """Quasi-steady aerodynamic forces and moments on the body (thesis 4.41 to 4.43).
+
+    Dynamic pressure 0.5 rho U_re^2 on the reference area ``af`` [m^2] and, for the
+    moments, length ``lv`` [m]; the coefficients ``coef`` multiplied by the tower shielding
+    ratios ``sr`` when ``towers`` (8.4, 8.5: C_it = C_i SR_i(alpha_w, z_vt)); the side
+    forces and moments follow ``side`` (:func:`wind_angles`).
+
+    Returns
+    -------
+    tuple of float
+        (Fy, Fz, Mx, My, Mz) in body axes [N, N m].
+    """
+    cS, cL, cP, cY, cR = coef
+    q = 0.5 * rho * ure2 * af
+    qL = q * lv
+    if towers:
+        sr_s, sr_l, sr_p, sr_y, sr_r = sr
+        cS *= sr_s
+        cL *= sr_l
+        cP *= sr_p
+        cY *= sr_y
+        cR *= sr_r
+    Fy = q * cS * side
+    Fz = q * cL
+    Mx = qL * cR * side
+    My = qL * cP
+    Mz = qL * cY * side
+    return Fy, Fz, Mx, My, Mz
+
+
+@njit(cache=True, inline="always", error_model="numpy")
+def gravity_loads(loads, m, g, T):
+    """The body's loads ``loads = (Fy, Fz, Mx, My, Mz)`` plus its weight: T_ve (0, 0, -m g)
+    in body axes (thesis 4.4), mass ``m`` [kg], gravity ``g`` [m/s^2]."""
+    Fy, Fz, Mx, My, Mz = loads
+    _, _, _, _, _, uy, _, _, uz = T  # earth "up" in body components (third column of T_ve)
+    Fy += -m * g * uy
+    Fz += -m * g * uz
+    return Fy, Fz, Mx, My, Mz
+
+
+@njit(cache=True, inline="always", error_model="numpy")
+def suspension_loads(s, p, loads):
+    """The body's loads ``loads = (Fy, Fz, Mx, My, Mz)`` plus the suspension forces'
+    reactions (thesis 4.12), body axes [N, N m].
+
+    The force of the suspension on wheel i (linear spring and damper on the wheel's motion
+    relative to the body, with the static preload) reacts on the body at the suspension
+    point SP_i = (x_i, y_i0, -h1).
+    """
+    Fy, Fz, Mx, My, Mz = loads
+    h1 = p[L.P_H1]
+    for i in range(L.N_WHEELS):
+        b = L.S_WHEEL0 + L.N_WHEEL_STATE * i
+        fby = p[L.P_KUY] * s[b + L.WHEEL_Y] + p[L.P_CUY] * s[b + L.WHEEL_VY]
+        fbz = p[L.P_KUZ] * s[b + L.WHEEL_Z] + p[L.P_CUZ] * s[b + L.WHEEL_VZ] + p[L.P_PRELOAD + i]
+        xs = p[L.P_XW + i]
+        ys = p[L.P_YW + i]
+        Fy += fby
+        Fz += fbz
+        Mx += ys * fbz + h1 * fby
+        My += -xs * fbz
+        Mz += xs * fby
+    return Fy, Fz, Mx, My, Mz
+
+
+@njit(cache=True, inline="always", error_model="numpy")
+def body_accelerations(p, loads, v, w):
+    """Newton-Euler equations of the body in body axes (thesis 4.13 to 4.16).
+
+    ``loads = (Fy, Fz, Mx, My, Mz)`` all the forces and moments on the body [N, N m]; the
+    forward speed is held, so x carries no equation.
+
+    Returns
+    -------
+    acc : tuple of float
+        (acy, acz, dwx, dwy, dwz): absolute acceleration of the cg along body y, z [m/s^2]
+        and the angular acceleration [rad/s^2].
+    dvy, dvz : float
+        Rates of the body velocity components vy, vz [m/s^2].
+    """
+    Fy, Fz, Mx, My, Mz = loads
+    V, vy, vz = v
+    wx, wy, wz = w
+    m = p[L.P_MASS]
+    Ixx = p[L.P_IXX]
+    Iyy = p[L.P_IYY]
+    Izz = p[L.P_IZZ]
+    Ixz = p[L.P_IXZ]
+    # angular momentum H = I w with I = [[Ixx,0,-Ixz],[0,Iyy,0],[-Ixz,0,Izz]]
+    hx = Ixx * wx - Ixz * wz
+    hy = Iyy * wy
+    hz = -Ixz * wx + Izz * wz
+    # M - w x H
+    gx = Mx - (wy * hz - wz * hy)
+    gy = My - (wz * hx - wx * hz)
+    gz = Mz - (wx * hy - wy * hx)
+    dwx = p[L.P_IINV + 0] * gx + p[L.P_IINV + 1] * gy + p[L.P_IINV + 2] * gz
+    dwy = p[L.P_IINV + 3] * gx + p[L.P_IINV + 4] * gy + p[L.P_IINV + 5] * gz
+    dwz = p[L.P_IINV + 6] * gx + p[L.P_IINV + 7] * gy + p[L.P_IINV + 8] * gz
+    # absolute acceleration of the cg in body axes: x is held (constant forward speed)
+    acy = Fy / m
+    acz = Fz / m
+    dvy = acy - (wz * V - wx * vz)
+    dvz = acz - (wx * vy - wy * V)
+    return (acy, acz, dwx, dwy, dwz), dvy, dvz
+
+
+@njit(cache=True, inline="always", error_model="numpy")
+def body_kinematics(ds, phi, theta, T, v, w):
+    """Write the rates of the Euler angles (thesis 4.6) and of the cg's earth position
+    (4.1, T_ev v = T_ve^T v) into ``ds``."""
+    t00, t01, t02, t10, t11, t12, t20, t21, t22 = T
+    V, vy, vz = v
+    wx, wy, wz = w
+    cf = math.cos(phi)
+    sf = math.sin(phi)
+    ct = math.cos(theta)
+    st = math.sin(theta)
+    tt = st / ct
+    ds[L.S_ROLL] = wx + sf * tt * wy + cf * tt * wz
+    ds[L.S_PITCH] = cf * wy - sf * wz
+    ds[L.S_YAW] = (sf * wy + cf * wz) / ct
+    # earth velocity = T_ev v = T_ve^T v
+    ds[L.S_X] = t00 * V + t10 * vy + t20 * vz
+    ds[L.S_Y] = t01 * V + t11 * vy + t21 * vz
+    ds[L.S_Z] = t02 * V + t12 * vy + t22 * vz
+
+
+@njit(cache=True, inline="always", error_model="numpy")
+def axle_frame(s, p, right, left, steered, steer, T):
+    """The wheel frame (WCS) of the axle of wheels ``right`` and ``left`` (thesis 4.18, 4.19).
+
+    The spin axis y* lies along the axle, from the right to the left wheel centre, and is
+    turned by the steer angle ``steer`` [rad] about body z when ``steered`` (the front
+    axle); x* is horizontal in the wheel plane (y* x earth up), z* = x* x y*. The camber is
+    thus the axle's inclination, following the body's roll and the wheels' heights.
+
+    Returns
+    -------
+    tuple of float
+        (xx, xy, xz, yx, yy, yz, zy, zz): the body components of x*, y* and of z*'s y and z
+        (its x component is not needed: the wheel's x motion follows the body, 4.17).
+    """
+    _, _, ux, _, _, uy, _, _, uz = T  # earth "up" in body components (third column of T_ve)
+    r = L.S_WHEEL0 + L.N_WHEEL_STATE * right
+    lt = L.S_WHEEL0 + L.N_WHEEL_STATE * left
+    ay = p[L.P_YW + left] + s[lt + L.WHEEL_Y] - p[L.P_YW + right] - s[r + L.WHEEL_Y]
+    az = s[lt + L.WHEEL_Z] - s[r + L.WHEEL_Z]
+    an = math.sqrt(ay * ay + az * az)
+    ay /= an
+    az /= an
+    if steered:
+        sd = math.sin(steer)
+        cd = math.cos(steer)
+        yx = -ay * sd
+        yy = ay * cd
+    else:
+        yx = 0.0
+        yy = ay
+    yz = az
+    # x* = y* x up
+    xx = yy * uz - yz * uy
+    xy = yz * ux - yx * uz
+    xz = yx * uy - yy * ux
+    xn = math.sqrt(xx * xx + xy * xy + xz * xz)
+    xx /= xn
+    xy /= xn
+    xz /= xn
+    # z* = x* x y*
+    zy = xz * yx - xx * yz
+    zz = xx * yy - xy * yx
+    return xx, xy, xz, yx, yy, yz, zy, zz
+
+
+@njit(cache=True, inline="always", error_model="numpy")
+def wheel_centre(i, s, p, X, Y, Z, T, v, w):
+    """Position and velocity of wheel i's centre, which follows the body along x (thesis 4.17).
+
+    Returns
+    -------
+    r : tuple of float
+        (xw, yw, zw): the centre relative to the cg in body axes [m].
+    vw : tuple of float
+        Its absolute velocity in body axes, v + w x r + r_dot [m/s].
+    Xw, Yw, Zw, dXw, dYw, dZw : float
+        Its earth position [m] and velocity [m/s].
+    """
+    t00, t01, t02, t10, t11, t12, t20, t21, t22 = T
+    V, vy, vz = v
+    wx, wy, wz = w
+    b = L.S_WHEEL0 + L.N_WHEEL_STATE * i
+    xw = p[L.P_XW + i]
+    yw = p[L.P_YW + i] + s[b + L.WHEEL_Y]
+    zw = -p[L.P_H1] + s[b + L.WHEEL_Z]
+    # wheel-centre velocity in body axes: v + w x r + r_dot
+    vwx = V + (wy * zw - wz * yw)
+    vwy = vy + (wz * xw - wx * zw) + s[b + L.WHEEL_VY]
+    vwz = vz + (wx * yw - wy * xw) + s[b + L.WHEEL_VZ]
+    # earth position and velocity of the wheel centre
+    Xw = X + t00 * xw + t10 * yw + t20 * zw
+    Yw = Y + t01 * xw + t11 * yw + t21 * zw
+    Zw = Z + t02 * xw + t12 * yw + t22 * zw
+    dXw = t00 * vwx + t10 * vwy + t20 * vwz
+    dYw = t01 * vwx + t11 * vwy + t21 * vwz
+    dZw = t02 * vwx + t12 * vwy + t22 * vwz
+    return (xw, yw, zw), (vwx, vwy, vwz), Xw, Yw, Zw, dXw, dYw, dZw
+
+
+@njit(cache=True, inline="always", error_model="numpy")
+def tyre_normal_force(ha, klz, clz, Zw, dXw, dYw, dZw, h, hX, hY, ht):
+    """Tyre normal force [N] (thesis 4.20, 4.21): the compression of the tyre of undeformed
+    radius h_a under the wheel centre at height Zw over the surface h, stiffness and
+    damping on the rate of the compression along the surface (slopes hX, hY, rate ht at the
+    fixed point: the contact point's vertical velocity on a deck, 6.32, 6.33); zero when the
+    tyre leaves the surface, never pulling."""
+    comp = ha - (Zw - h)
+    N = 0.0
+    if comp > 0.0:
+        N = klz * comp - clz * (dZw - (hX * dXw + hY * dYw + ht))
+        if N < 0.0:
+            N = 0.0
+    return N
+
+
+@njit(cache=True, inline="always", error_model="numpy")
+def tyre_lateral_force(cy, mu, N, frame, T, vw, wheel_on_deck, vdy, vdz):
+    """Dugoff lateral force [N] along the wheel's y* (thesis 4.23 to 4.26) on the slip angle
+    of the wheel centre's velocity ``vw`` (body axes) relative to the contact point (6.8 to
+    6.10: less the deck surface's velocity (0, vdy, vdz) in earth axes, 6.34), in the wheel
+    frame ``frame``; v_x* is floored at 0.1 m/s."""
+    xx, xy, xz, yx, yy, yz, _, _ = frame
+    _, t01, t02, _, t11, t12, _, t21, t22 = T
+    # velocity relative to the contact point (6.8, 6.9): less the deck's, in body axes
+    rvx, rvy, rvz = vw
+    if wheel_on_deck:
+        rvx -= t01 * vdy + t02 * vdz
+        rvy -= t11 * vdy + t12 * vdz
+        rvz -= t21 * vdy + t22 * vdz
+    vxs = rvx * xx + rvy * xy + rvz * xz
+    vys = rvx * yx + rvy * yy + rvz * yz
+    if vxs < 0.1:
+        vxs = 0.1
+    return dugoff_lateral_force(vys / vxs, N, cy, mu)
+
+
+@njit(cache=True, inline="always", error_model="numpy")
+def wheel_accelerations(i, s, p, N, Fys, frame, T, r, acc, w):
+    """Accelerations of wheel i relative to the body along body y and z [m/s^2] (thesis
+    4.27, 4.28).
+
+    The total force on the wheel in body axes (suspension, tyre normal force N and lateral
+    force Fys in the wheel frame, gravity) over its mass, less the absolute acceleration of
+    the wheel centre other than its relative part: a_cg + dw x r + w x (w x r) + 2 w x r_dot
+    with r = (xw, yw, zw) the centre in body axes and the body's ``acc`` and rates ``w``.
+    """
+    _, _, _, yx, yy, yz, zy, zz = frame
+    _, _, _, _, _, uy, _, _, uz = T  # earth "up" in body components
+    xw, yw, zw = r
+    acy, acz, dwx, dwy, dwz = acc
+    wx, wy, wz = w
+    b = L.S_WHEEL0 + L.N_WHEEL_STATE * i
+    ydw = s[b + L.WHEEL_VY]
+    zdw = s[b + L.WHEEL_VZ]
+    g = p[L.P_G]
+    mw = p[L.P_MW + i]
+    # force of the suspension on the wheel (4.12), with the static preload
+    fsy = -p[L.P_KUY] * s[b + L.WHEEL_Y] - p[L.P_CUY] * ydw
+    fsz = -p[L.P_KUZ] * s[b + L.WHEEL_Z] - p[L.P_CUZ] * zdw - p[L.P_PRELOAD + i]
+    # total force on the wheel in body axes: suspension + tyre (T_vw) + gravity (T_ve)
+    fwy = fsy + N * zy + Fys * yy - mw * g * uy
+    fwz = fsz + N * zz + Fys * yz - mw * g * uz
+    # absolute acceleration of the wheel centre less its relative part
+    # a_cg + dw x r + w x (w x r) + 2 w x r_dot
+    wrx = wy * zw - wz * yw
+    wry = wz * xw - wx * zw
+    wrz = wx * yw - wy * xw
+    tay = acy + (dwz * xw - dwx * zw) + (wz * wrx - wx * wrz) + 2.0 * (wz * 0.0 - wx * zdw)
+    taz = acz + (dwx * yw - dwy * xw) + (wx * wry - wy * wrx) + 2.0 * (wx * ydw - wy * 0.0)
+    return fwy / mw - tay, fwz / mw - taz
+
+
+@njit(cache=True, inline="always", error_model="numpy")
+def record_wheel(rec, i, N, Fys, frame, T, Xw, Yw, Zw, has_deck, wheel_on_deck):
+    """Write wheel i's output channels into ``rec``: tyre forces, centre position and, on a
+    bridge, the tyre's force on the deck (6.28)."""
+    _, xy, xz, yx, yy, yz, zy, zz = frame
+    _, t01, t02, _, t11, t12, _, t21, t22 = T
+    rec[L.O_FZ + i] = N
+    rec[L.O_FY + i] = Fys
+    rec[L.O_ZW + i] = Zw
+    rec[L.O_YW + i] = Yw
+    if has_deck:
+        rec[L.O_XW + i] = Xw
+    if wheel_on_deck:
+        # the tyre's force on the deck (6.28): minus the deck's force on the tyre, earth axes
+        zx = xy * yz - xz * yy
+        fbx = N * zx + Fys * yx
+        fby_t = N * zy + Fys * yy
+        fbz_t = N * zz + Fys * yz
+        rec[L.O_DECK_FY + i] = -(t01 * fbx + t11 * fby_t + t21 * fbz_t)
+        rec[L.O_DECK_FZ + i] = -(t02 * fbx + t12 * fby_t + t22 * fbz_t)
+    elif has_deck:
+        rec[L.O_DECK_FY + i] = 0.0
+        rec[L.O_DECK_FZ + i] = 0.0
+
+
+@njit(cache=True, inline="always", error_model="numpy")
+def record_body(rec, t, s, ds, steer, UY, ure, alpha):
+    """Write the body's and the wind's output channels into ``rec``."""
+    rec[L.O_T] = t
+    rec[L.O_X] = s[L.S_X]
+    rec[L.O_Y] = s[L.S_Y]
+    rec[L.O_Z] = s[L.S_Z]
+    rec[L.O_ROLL] = s[L.S_ROLL]
+    rec[L.O_PITCH] = s[L.S_PITCH]
+    rec[L.O_YAW] = s[L.S_YAW]
+    rec[L.O_STEER] = steer
+    rec[L.O_VY_EARTH] = ds[L.S_Y]
+    rec[L.O_VZ_EARTH] = ds[L.S_Z]
+    rec[L.O_WIND_Y] = UY
+    rec[L.O_U_REL] = ure
+    rec[L.O_YAW_WIND] = alpha
+
+
+@njit(cache=True, inline="always", error_model="numpy")
+def record_towers(rec, zvt, sr):
+    """Write the tower shielding's channels into ``rec`` (8.4 to 8.8): the ratios applied and
+    the head's distance past the nearest tower's downstream boundary."""
+    sr_s, sr_l, sr_p, sr_y, sr_r = sr
+    rec[L.O_SR + L.C_S] = sr_s
+    rec[L.O_SR + L.C_L] = sr_l
+    rec[L.O_SR + L.C_P] = sr_p
+    rec[L.O_SR + L.C_Y] = sr_y
+    rec[L.O_SR + L.C_R] = sr_r
+    rec[L.O_ZVT] = zvt
+
+
+@njit(cache=True, inline="always", error_model="numpy")
+def seat_acceleration(p, acc, w):
+    """Acceleration at the driver's seat along body y and z [m/s^2]: a_cg + dw x r_s +
+    w x (w x r_s) with r_s the seat position in body axes (the ride-comfort input)."""
+    acy, acz, dwx, dwy, dwz = acc
+    wx, wy, wz = w
+    sx = p[L.P_SEAT]
+    sy = p[L.P_SEAT + 1]
+    sz = p[L.P_SEAT + 2]
+    wrx = wy * sz - wz * sy
+    wry = wz * sx - wx * sz
+    wrz = wx * sy - wy * sx
+    return acy + (dwz * sx - dwx * sz) + (wz * wrx - wx * wrz), acz + (dwx * sy - dwy * sx) + (wx * wry - wy * wrx)
 
 
 @njit(cache=True, error_model="numpy")
@@ -334,322 +651,117 @@ def vehicle_rhs(t, s, steer, p, road_z, road_geom, wind_u, wind_w, wind_geom, de
     p : ndarray
         Packed parameters (layout.P_*).
     road_z, road_geom : ndarray
-        Road grid heights (ny, nx) [m] and (x0, dx, y0, dy) [m].
+        Road grid heights (ny, nx) [m] and (x0, dx, y0, dy) [m] (layout.RG_*).
     wind_u, wind_w, wind_geom : ndarray
-        Turbulent field components (nx, nt) [m/s] and their grid (x0, dx, t0, dt).
+        Turbulent field components (nx, nt) [m/s] and their grid (x0, dx, t0, dt)
+        (layout.WG_*).
     deck_wx, deck_win, deck_geom : ndarray
-        The bridge deck around the vehicle at this time (:func:`deck_surface`) and its
-        placement (layout.D_*); ``deck_geom[D_ON] == 0`` on the ground.
+        The bridge deck around the vehicle at this time
+        (:func:`~crosswind_cli.bridge.deck_surface.deck_surface`) and its placement
+        (layout.D_*); ``deck_geom[D_ON] == 0`` on the ground.
     ds : ndarray (27,)
         Output: the derivative.
     rec : ndarray (N_OUT,) or (0,)
         When of length N_OUT, receives the output channels at this state.
     """
-    V = p[P_SPEED]
-    g = p[P_G]
-    m = p[P_MASS]
-    h1 = p[P_H1]
+    X = s[L.S_X]
+    Y = s[L.S_Y]
+    Z = s[L.S_Z]
+    phi = s[L.S_ROLL]
+    theta = s[L.S_PITCH]
+    psi = s[L.S_YAW]
+    v = (p[L.P_SPEED], s[L.S_VY], s[L.S_VZ])
+    w = (s[L.S_WX], s[L.S_WY], s[L.S_WZ])
+    T = earth_to_vehicle(phi, theta, psi)
+    recording = rec.shape[0] > 0
 
-    X = s[0]
-    Y = s[1]
-    phi = s[3]
-    theta = s[4]
-    psi = s[5]
-    vy = s[6]
-    vz = s[7]
-    wx = s[8]
-    wy = s[9]
-    wz = s[10]
+    has_deck = deck_geom[L.D_ON] > 0.0
+    deck_x0 = deck_geom[L.D_X0]
+    lane_y = deck_geom[L.D_LANE_Y]
+    surface_dz = deck_geom[L.D_SURFACE_DZ]
+    on_deck = has_deck and 0.0 <= X - deck_x0 <= deck_geom[L.D_LENGTH]
+    deck_set = on_deck and deck_geom[L.D_DECK_AERO] > 0.0
 
-    t00, t01, t02, t10, t11, t12, t20, t21, t22 = earth_to_vehicle(phi, theta, psi)
-    cf = math.cos(phi)
-    sf = math.sin(phi)
-    ct = math.cos(theta)
-    st = math.sin(theta)
-
-    # earth "up" in body components (third column of T_ve)
-    ux = t02
-    uy = t12
-    uz = t22
-
-    # ---------------- aerodynamics (4.36 - 4.43) ----------------
+    # ---------------- body: aerodynamic loads (4.36 to 4.43), near a tower shielded (8.4 to 8.8) ----
     UY = lateral_wind(t, X, p, wind_u, wind_geom)
     UZ = vertical_wind(t, X, p, wind_w, wind_geom)
-    # wind in body axes (4.36) minus body velocity (4.37)
-    uxe = t01 * UY + t02 * UZ - V
-    uye = t11 * UY + t12 * UZ - vy
-    uze = t21 * UY + t22 * UZ - vz
-    ure2 = uxe * uxe + uye * uye + uze * uze
-    ure = math.sqrt(ure2)
-    lat = math.sqrt(uye * uye + uze * uze)
-    has_deck = deck_geom[D_ON] > 0.0
-    on_deck = has_deck and 0.0 <= X - deck_geom[D_X0] <= deck_geom[D_LENGTH]
-    cb = P_COEF
-    db = P_DCOEF
-    yb = P_YAW_MIN
-    if on_deck and deck_geom[D_DECK_AERO] > 0.0:  # the set of the vehicle on the deck (6.25, Table 6.4)
-        cb = P_DECK_COEF
-        db = P_DECK_DCOEF
-        yb = P_DECK_YAW_MIN
-    yaw_rad = math.atan2(lat, -uxe)
-    alpha = yaw_rad * p[yb + 2]  # yaw (4.39), in the table's unit
-    if alpha < p[yb]:
-        alpha = p[yb]
-    elif alpha > p[yb + 1]:
-        alpha = p[yb + 1]
-    beta = math.atan2(uze, abs(uye))  # incidence (4.40), from below positive
-    # lateral share of the crossflow, cos(beta) signed by the side (docs/assumptions.md):
-    # S, Y and R follow the lateral relative wind and vanish, continuously, without it
-    side = uye / lat if lat > 0.0 else 0.0
-    q = 0.5 * p[P_RHO] * ure2 * p[P_AF]
-    qL = q * p[P_LV]
-    # side-dependent coefficients are odd in the lateral wind: C(alpha) - C(0) (docs/assumptions.md)
-    cS = _poly(p, cb, C_S, alpha) - p[cb + 4 * C_S] + _poly(p, db, C_S, alpha) * beta
-    cL = _poly(p, cb, C_L, alpha) + _poly(p, db, C_L, alpha) * beta
-    cP = _poly(p, cb, C_P, alpha) + _poly(p, db, C_P, alpha) * beta
-    cY = _poly(p, cb, C_Y, alpha) - p[cb + 4 * C_Y] + _poly(p, db, C_Y, alpha) * beta
-    cR = _poly(p, cb, C_R, alpha) - p[cb + 4 * C_R] + _poly(p, db, C_R, alpha) * beta
-    # passing a tower (8.4, 8.5): C_it = C_i SR_i(alpha_w, z_vt)
+    uxe, uye, uze = relative_wind(UY, UZ, v, T)
+    cb, db, y_min, y_max, y_scale = coefficient_set(deck_set)
+    ure2, ure, yaw_rad, alpha, beta, side = wind_angles(uxe, uye, uze, p[y_min], p[y_max], p[y_scale])
+    coef = aerodynamic_coefficients(p, cb, db, alpha, beta)
+    towers = p[L.P_TOWERS] > 0.0
     zvt = math.nan
-    sr_s = sr_l = sr_p = sr_y = sr_r = 1.0
-    if p[P_TOWERS] > 0.0:
-        zvt, sr_s, sr_l, sr_p, sr_y, sr_r = tower_shielding(p, P_TOWERS, X, yaw_rad * 57.29577951308232)
-        cS *= sr_s
-        cL *= sr_l
-        cP *= sr_p
-        cY *= sr_y
-        cR *= sr_r
-    Fy = q * cS * side
-    Fz = q * cL
-    Mx = qL * cR * side
-    My = qL * cP
-    Mz = qL * cY * side
+    sr = (1.0, 1.0, 1.0, 1.0, 1.0)
+    if towers:
+        zvt, sr_s, sr_l, sr_p, sr_y, sr_r = tower_shielding(p, L.P_TOWERS, X, yaw_rad * 57.29577951308232)
+        sr = (sr_s, sr_l, sr_p, sr_y, sr_r)
+    loads = aerodynamic_loads(p[L.P_RHO], p[L.P_AF], p[L.P_LV], ure2, side, coef, towers, sr)
 
-    # gravity on the body in body axes: T_ve (0, 0, -m g)
-    Fy += -m * g * uy
-    Fz += -m * g * uz
+    # ---------------- body: gravity, suspension, accelerations (4.13 to 4.16), kinematics (4.6) ----
+    loads = gravity_loads(loads, p[L.P_MASS], p[L.P_G], T)
+    loads = suspension_loads(s, p, loads)
+    acc, dvy, dvz = body_accelerations(p, loads, v, w)
+    _, _, dwx, dwy, dwz = acc
+    body_kinematics(ds, phi, theta, T, v, w)
+    ds[L.S_VY] = dvy
+    ds[L.S_VZ] = dvz
+    ds[L.S_WX] = dwx
+    ds[L.S_WY] = dwy
+    ds[L.S_WZ] = dwz
 
-    # ---------------- wheels: suspension forces on the body ----------------
-    for i in range(4):
-        b = 11 + 4 * i
-        # force of the suspension on the wheel (4.12), with the static preload; its
-        # reaction acts on the body at the suspension point SP_i = (x_i, y_i0, -h1)
-        fby = p[P_KUY] * s[b] + p[P_CUY] * s[b + 2]
-        fbz = p[P_KUZ] * s[b + 1] + p[P_CUZ] * s[b + 3] + p[P_PRELOAD + i]
-        xs = p[P_XW + i]
-        ys = p[P_YW + i]
-        Fy += fby
-        Fz += fbz
-        Mx += ys * fbz + h1 * fby
-        My += -xs * fbz
-        Mz += xs * fby
-
-    # ---------------- body accelerations (4.13 - 4.16) ----------------
-    Ixx = p[P_IXX]
-    Iyy = p[P_IYY]
-    Izz = p[P_IZZ]
-    Ixz = p[P_IXZ]
-    # angular momentum H = I w with I = [[Ixx,0,-Ixz],[0,Iyy,0],[-Ixz,0,Izz]]
-    hx = Ixx * wx - Ixz * wz
-    hy = Iyy * wy
-    hz = -Ixz * wx + Izz * wz
-    # M - w x H
-    gx = Mx - (wy * hz - wz * hy)
-    gy = My - (wz * hx - wx * hz)
-    gz = Mz - (wx * hy - wy * hx)
-    dwx = p[P_IINV + 0] * gx + p[P_IINV + 1] * gy + p[P_IINV + 2] * gz
-    dwy = p[P_IINV + 3] * gx + p[P_IINV + 4] * gy + p[P_IINV + 5] * gz
-    dwz = p[P_IINV + 6] * gx + p[P_IINV + 7] * gy + p[P_IINV + 8] * gz
-    # absolute acceleration of the cg in body axes: x is held (constant forward speed)
-    acy = Fy / m
-    acz = Fz / m
-    dvy = acy - (wz * V - wx * vz)
-    dvz = acz - (wx * vy - wy * V)
-
-    # ---------------- kinematics (4.6 and 4.1) ----------------
-    tt = st / ct
-    ds[3] = wx + sf * tt * wy + cf * tt * wz
-    ds[4] = cf * wy - sf * wz
-    ds[5] = (sf * wy + cf * wz) / ct
-    # earth velocity = T_ev v = T_ve^T v
-    ds[0] = t00 * V + t10 * vy + t20 * vz
-    ds[1] = t01 * V + t11 * vy + t21 * vz
-    ds[2] = t02 * V + t12 * vy + t22 * vz
-    ds[6] = dvy
-    ds[7] = dvz
-    ds[8] = dwx
-    ds[9] = dwy
-    ds[10] = dwz
-
-    # ---------------- wheels: tyres and wheel equations (4.17 - 4.28) ----------------
-    cd = math.cos(steer)
-    sd = math.sin(steer)
-    for i in range(4):
-        b = 11 + 4 * i
-        xw = p[P_XW + i]
-        yw = p[P_YW + i] + s[b]
-        zw = -h1 + s[b + 1]
-        fsy = -p[P_KUY] * s[b] - p[P_CUY] * s[b + 2]
-        fsz = -p[P_KUZ] * s[b + 1] - p[P_CUZ] * s[b + 3] - p[P_PRELOAD + i]
-        ydw = s[b + 2]
-        zdw = s[b + 3]
-        mw = p[P_MW + i]
-        # wheel-centre velocity in body axes: v + w x r + r_dot
-        vwx = V + (wy * zw - wz * yw)
-        vwy = vy + (wz * xw - wx * zw) + ydw
-        vwz = vz + (wx * yw - wy * xw) + zdw
-        # earth position and velocity of the wheel centre
-        Xw = X + t00 * xw + t10 * yw + t20 * zw
-        Yw = Y + t01 * xw + t11 * yw + t21 * zw
-        Zw = s[2] + t02 * xw + t12 * yw + t22 * zw
-        dXw = t00 * vwx + t10 * vwy + t20 * vwz
-        dYw = t01 * vwx + t11 * vwy + t21 * vwz
-        dZw = t02 * vwx + t12 * vwy + t22 * vwz
-        h, hX, hY = road_height(road_z, road_geom[0], road_geom[1], road_geom[2], road_geom[3], Xw, Yw)
-        # on the deck (6.29 to 6.34): the deck's displacement adds to the roughness, the
-        # contact point moves with the deck
+    # ---------------- wheels: tyres and wheel equations (4.17 to 4.28) ----------------
+    front = axle_frame(s, p, L.WHEEL_FR, L.WHEEL_FL, True, steer, T)
+    rear = axle_frame(s, p, L.WHEEL_RR, L.WHEEL_RL, False, steer, T)
+    road_x0 = road_geom[L.RG_X0]
+    road_dx = road_geom[L.RG_DX]
+    road_y0 = road_geom[L.RG_Y0]
+    road_dy = road_geom[L.RG_DY]
+    ha = p[L.P_HA]
+    klz = p[L.P_KLZ]
+    clz = p[L.P_CLZ]
+    cy = p[L.P_CY]
+    mu = p[L.P_MU]
+    for i in range(L.N_WHEELS):
+        frame = front if i == L.WHEEL_FR or i == L.WHEEL_FL else rear
+        r, vw, Xw, Yw, Zw, dXw, dYw, dZw = wheel_centre(i, s, p, X, Y, Z, T, v, w)
+        # the surface under the wheel: the road's roughness plus, on a bridge, the deck's
+        # displacement (6.29 to 6.31); the contact point moves with the deck (6.32 to 6.34)
+        h, hX, hY = road_height(road_z, road_x0, road_dx, road_y0, road_dy, Xw, Yw)
         ht = 0.0
         vdy = 0.0
         vdz = 0.0
         wheel_on_deck = False
         if has_deck:
-            wheel_on_deck, zb, zbx, zby, ht, vdy = deck_surface(
-                deck_wx, deck_win, Xw - deck_geom[D_X0], Yw + deck_geom[D_LANE_Y], deck_geom[D_SURFACE_DZ])
+            wheel_on_deck, zb, zbx, zby, ht, vdy = deck_surface(deck_wx, deck_win, Xw - deck_x0, Yw + lane_y,
+                                                                surface_dz)
             if wheel_on_deck:
                 h += zb
                 hX += zbx
                 hY += zby
                 vdz = ht
-        # normal force (4.20, 4.21): compression of the tyre of undeformed radius h_a
-        comp = p[P_HA] - (Zw - h)
-        N = 0.0
-        if comp > 0.0:
-            N = p[P_KLZ] * comp - p[P_CLZ] * (dZw - (hX * dXw + hY * dYw + ht))
-            if N < 0.0:
-                N = 0.0
-        # wheel frame (WCS): spin axis y* along the axle (from the right to the left wheel),
-        # steered about body z for the front wheels; x* horizontal in the wheel plane;
-        # z* = x* x y*. Both wheels of an axle share it: computed for W1 (front), W2 (rear).
-        if i < 2:
-            if i == 0:
-                ay = p[P_YW + 2] + s[19] - p[P_YW + 0] - s[11]
-                az = s[20] - s[12]
-            else:
-                ay = p[P_YW + 3] + s[23] - p[P_YW + 1] - s[15]
-                az = s[24] - s[16]
-            an = math.sqrt(ay * ay + az * az)
-            ay /= an
-            az /= an
-            if i == 0:
-                yx = -ay * sd
-                yy = ay * cd
-            else:
-                yx = 0.0
-                yy = ay
-            yz = az
-            # x* = y* x up
-            xx = yy * uz - yz * uy
-            xy = yz * ux - yx * uz
-            xz = yx * uy - yy * ux
-            xn = math.sqrt(xx * xx + xy * xy + xz * xz)
-            xx /= xn
-            xy /= xn
-            xz /= xn
-            # z* = x* x y* (its x component is not needed: the wheel's x motion follows the body, 4.17)
-            zy = xz * yx - xx * yz
-            zz = xx * yy - xy * yx
-            if i == 0:
-                f_xx, f_xy, f_xz, f_yx, f_yy, f_yz, f_zy, f_zz = xx, xy, xz, yx, yy, yz, zy, zz
-            else:
-                r_xx, r_xy, r_xz, r_yx, r_yy, r_yz, r_zy, r_zz = xx, xy, xz, yx, yy, yz, zy, zz
-        elif i == 2:
-            xx, xy, xz, yx, yy, yz, zy, zz = f_xx, f_xy, f_xz, f_yx, f_yy, f_yz, f_zy, f_zz
-        else:
-            xx, xy, xz, yx, yy, yz, zy, zz = r_xx, r_xy, r_xz, r_yx, r_yy, r_yz, r_zy, r_zz
-        # velocity relative to the contact point (6.8, 6.9): less the deck's, in body axes
-        rvx = vwx
-        rvy = vwy
-        rvz = vwz
-        if wheel_on_deck:
-            rvx -= t01 * vdy + t02 * vdz
-            rvy -= t11 * vdy + t12 * vdz
-            rvz -= t21 * vdy + t22 * vdz
-        vxs = rvx * xx + rvy * xy + rvz * xz
-        vys = rvx * yx + rvy * yy + rvz * yz
-        if vxs < 0.1:
-            vxs = 0.1
-        Fys = dugoff_lateral_force(vys / vxs, N, p[P_CY], p[P_MU])
-        # total force on the wheel in body axes: suspension + tyre (T_vw) + gravity (T_ve)
-        fwy = fsy + N * zy + Fys * yy - mw * g * uy
-        fwz = fsz + N * zz + Fys * yz - mw * g * uz
-        # absolute acceleration of the wheel centre less its relative part
-        # a_cg + dw x r + w x (w x r) + 2 w x r_dot
-        wrx = wy * zw - wz * yw
-        wry = wz * xw - wx * zw
-        wrz = wx * yw - wy * xw
-        tay = acy + (dwz * xw - dwx * zw) + (wz * wrx - wx * wrz) + 2.0 * (wz * 0.0 - wx * zdw)
-        taz = acz + (dwx * yw - dwy * xw) + (wx * wry - wy * wrx) + 2.0 * (wx * ydw - wy * 0.0)
-        ds[b] = ydw
-        ds[b + 1] = zdw
-        ds[b + 2] = fwy / mw - tay
-        ds[b + 3] = fwz / mw - taz
-        if rec.shape[0] > 0:
-            rec[O_FZ + i] = N
-            rec[O_FY + i] = Fys
-            rec[O_ZW + i] = Zw
-            rec[O_YW + i] = Yw
-            if has_deck:
-                rec[O_XW + i] = Xw
-            if wheel_on_deck:
-                # the tyre's force on the deck (6.28): minus the deck's force on the tyre, earth axes
-                zx = xy * yz - xz * yy
-                fbx = N * zx + Fys * yx
-                fby_t = N * zy + Fys * yy
-                fbz_t = N * zz + Fys * yz
-                rec[O_DECK_FY + i] = -(t01 * fbx + t11 * fby_t + t21 * fbz_t)
-                rec[O_DECK_FZ + i] = -(t02 * fbx + t12 * fby_t + t22 * fbz_t)
-            elif has_deck:
-                rec[O_DECK_FY + i] = 0.0
-                rec[O_DECK_FZ + i] = 0.0
+        N = tyre_normal_force(ha, klz, clz, Zw, dXw, dYw, dZw, h, hX, hY, ht)
+        Fys = tyre_lateral_force(cy, mu, N, frame, T, vw, wheel_on_deck, vdy, vdz)
+        dyw, dzw = wheel_accelerations(i, s, p, N, Fys, frame, T, r, acc, w)
+        b = L.S_WHEEL0 + L.N_WHEEL_STATE * i
+        ds[b + L.WHEEL_Y] = s[b + L.WHEEL_VY]
+        ds[b + L.WHEEL_Z] = s[b + L.WHEEL_VZ]
+        ds[b + L.WHEEL_VY] = dyw
+        ds[b + L.WHEEL_VZ] = dzw
+        if recording:
+            record_wheel(rec, i, N, Fys, frame, T, Xw, Yw, Zw, has_deck, wheel_on_deck)
 
-    if rec.shape[0] > 0:
-        rec[O_T] = t
-        rec[O_X] = X
-        rec[O_Y] = Y
-        rec[O_Z] = s[2]
-        rec[O_ROLL] = phi
-        rec[O_PITCH] = theta
-        rec[O_YAW] = psi
-        rec[O_STEER] = steer
-        rec[O_VY_EARTH] = ds[1]
-        rec[O_VZ_EARTH] = ds[2]
-        rec[O_WIND_Y] = UY
-        rec[O_U_REL] = ure
-        rec[O_YAW_WIND] = alpha
-        # the deck's and the towers' channels only where there are any (the rest stay zero)
-        if p[P_TOWERS] > 0.0:
-            rec[O_SR + C_S] = sr_s
-            rec[O_SR + C_L] = sr_l
-            rec[O_SR + C_P] = sr_p
-            rec[O_SR + C_Y] = sr_y
-            rec[O_SR + C_R] = sr_r
-            rec[O_ZVT] = zvt
+    if recording:
+        record_body(rec, t, s, ds, steer, UY, ure, alpha)
+        # the towers' and the deck's channels only where there are any (the rest stay zero)
+        if towers:
+            record_towers(rec, zvt, sr)
         if has_deck:
-            rec[O_ON_DECK] = 1.0 if on_deck else 0.0
+            rec[L.O_ON_DECK] = 1.0 if on_deck else 0.0
             zc = 0.0
             if on_deck:
-                _, zc, _, _, _, _ = deck_surface(deck_wx, deck_win, X - deck_geom[D_X0], Y + deck_geom[D_LANE_Y],
-                                                 deck_geom[D_SURFACE_DZ])
-            rec[O_DECK_Z] = zc
-        # seat acceleration: a_cg + dw x r_s + w x (w x r_s), body axes
-        sx = p[P_SEAT]
-        sy = p[P_SEAT + 1]
-        sz = p[P_SEAT + 2]
-        wrx = wy * sz - wz * sy
-        wry = wz * sx - wx * sz
-        wrz = wx * sy - wy * sx
-        rec[O_SEAT_AY] = acy + (dwz * sx - dwx * sz) + (wz * wrx - wx * wrz)
-        rec[O_SEAT_AZ] = acz + (dwx * sy - dwy * sx) + (wx * wry - wy * wrx)
+                _, zc, _, _, _, _ = deck_surface(deck_wx, deck_win, X - deck_x0, Y + lane_y, surface_dz)
+            rec[L.O_DECK_Z] = zc
+        rec[L.O_SEAT_AY], rec[L.O_SEAT_AZ] = seat_acceleration(p, acc, w)
 
 
 @njit(cache=True, error_model="numpy")
@@ -681,37 +793,37 @@ def _delayed(out, n, frac, d, dt, col, dcol):
 @njit(cache=True, error_model="numpy")
 def _steer(p, out, n, frac, dt, s_stage):
     """Driver's steer angle (4.52) for the RK4 stage at (n + frac) dt."""
-    if p[P_DRIVER_ON] <= 0.0:
+    if p[L.P_DRIVER_ON] <= 0.0:
         return 0.0
-    d = int(p[P_DELAY_STEPS] + 0.5)
+    d = int(p[L.P_DELAY_STEPS] + 0.5)
     if d == 0:
         # no delay: the stage state itself
-        y = s_stage[1]
-        _, t01, _, _, t11, _, _, t21, _ = earth_to_vehicle(s_stage[3], s_stage[4], s_stage[5])
-        vy_e = t01 * p[P_SPEED] + t11 * s_stage[6] + t21 * s_stage[7]
+        y = s_stage[L.S_Y]
+        _, t01, _, _, t11, _, _, t21, _ = earth_to_vehicle(s_stage[L.S_ROLL], s_stage[L.S_PITCH], s_stage[L.S_YAW])
+        vy_e = t01 * p[L.P_SPEED] + t11 * s_stage[L.S_VY] + t21 * s_stage[L.S_VZ]
     else:
-        y, vy_e = _delayed(out, n, frac, d, dt, O_Y, O_VY_EARTH)
-    delta = -p[P_LAMBDA1] * (y - p[P_TARGET_Y]) - p[P_LAMBDA2] * vy_e
-    if p[P_LAMBDA3] != 0.0:
+        y, vy_e = _delayed(out, n, frac, d, dt, L.O_Y, L.O_VY_EARTH)
+    delta = -p[L.P_LAMBDA1] * (y - p[L.P_TARGET_Y]) - p[L.P_LAMBDA2] * vy_e
+    if p[L.P_LAMBDA3] != 0.0:
         # the trim driver: the integral of the lane offset up to the delayed time
         tau = (n + frac - d) * dt
         if d == 0:
-            integral = out[n, O_INT_Y] + frac * dt * s_stage[1]
+            integral = out[n, L.O_INT_Y] + frac * dt * s_stage[L.S_Y]
         else:
-            integral, _ = _delayed(out, n, frac, d, dt, O_INT_Y, O_Y)
+            integral, _ = _delayed(out, n, frac, d, dt, L.O_INT_Y, L.O_Y)
         if tau < 0.0:
             tau = 0.0
-        delta -= p[P_LAMBDA3] * (integral - p[P_TARGET_Y] * tau)
-    return delta / p[P_STEER_RATIO]
+        delta -= p[L.P_LAMBDA3] * (integral - p[L.P_TARGET_Y] * tau)
+    return delta / p[L.P_STEER_RATIO]
 
 
 @njit(cache=True, error_model="numpy", inline="always")
 def _record_integral(out, n, dt, s):
     """The integral of the cg's lateral position Y up to t = n dt (trapezoidal on the grid)."""
     if n == 0:
-        out[0, O_INT_Y] = 0.0
+        out[0, L.O_INT_Y] = 0.0
     else:
-        out[n, O_INT_Y] = out[n - 1, O_INT_Y] + 0.5 * dt * (out[n - 1, O_Y] + s[1])
+        out[n, L.O_INT_Y] = out[n - 1, L.O_INT_Y] + 0.5 * dt * (out[n - 1, L.O_Y] + s[L.S_Y])
 
 
 MAX_RATE = 50.0
@@ -723,23 +835,24 @@ has diverged numerically (no physical motion of a road vehicle comes near)."""
 def end_state(s, p):
     """How the state ``s`` ends a run (layout.END_*): END_COMPLETED while it may go on."""
     acc = 0.0
-    for j in range(N_STATE):
+    for j in range(L.N_STATE):
         acc += s[j]
     if not math.isfinite(acc):
-        return END_NON_FINITE
+        return L.END_NON_FINITE
     # rates no lorry reaches (a numerical instability grows through them within a few steps,
     # long before the state overflows): a body turning at 50 rad/s or a wheel moving at 50 m/s
     # relative to the body
-    if abs(s[8]) > MAX_RATE or abs(s[9]) > MAX_RATE or abs(s[10]) > MAX_RATE:
-        return END_NON_FINITE
-    for i in range(4):
-        if abs(s[S_WHEEL0 + 4 * i + 2]) > MAX_RATE or abs(s[S_WHEEL0 + 4 * i + 3]) > MAX_RATE:
-            return END_NON_FINITE
-    if abs(s[S_ROLL]) > p[P_ROLL_LIMIT]:
-        return END_ROLLED_OVER
-    if abs(s[S_Y] - p[P_TARGET_Y]) > p[P_LATERAL_LIMIT]:
-        return END_LEFT_ROAD
-    return END_COMPLETED
+    if abs(s[L.S_WX]) > MAX_RATE or abs(s[L.S_WY]) > MAX_RATE or abs(s[L.S_WZ]) > MAX_RATE:
+        return L.END_NON_FINITE
+    for i in range(L.N_WHEELS):
+        b = L.S_WHEEL0 + L.N_WHEEL_STATE * i
+        if abs(s[b + L.WHEEL_VY]) > MAX_RATE or abs(s[b + L.WHEEL_VZ]) > MAX_RATE:
+            return L.END_NON_FINITE
+    if abs(s[L.S_ROLL]) > p[L.P_ROLL_LIMIT]:
+        return L.END_ROLLED_OVER
+    if abs(s[L.S_Y] - p[L.P_TARGET_Y]) > p[L.P_LATERAL_LIMIT]:
+        return L.END_LEFT_ROAD
+    return L.END_COMPLETED
 
 
 @njit(cache=True, error_model="numpy", inline="always")
@@ -766,21 +879,21 @@ def rk4_step(n, dt, s, p, road_z, road_geom, wind_u, wind_w, wind_geom, deck_wx,
     _blend(win0, win1, 0.0, win)
     d1 = _steer(p, out, n, 0.0, dt, s)
     vehicle_rhs(t, s, d1, p, road_z, road_geom, wind_u, wind_w, wind_geom, deck_wx, win, deck_geom, k1, out[n])
-    for j in range(N_STATE):
+    for j in range(L.N_STATE):
         tmp[j] = s[j] + half * k1[j]
     _blend(win0, win1, 0.5, win)
     d2 = _steer(p, out, n, 0.5, dt, tmp)
     vehicle_rhs(t + half, tmp, d2, p, road_z, road_geom, wind_u, wind_w, wind_geom, deck_wx, win, deck_geom, k2, none)
-    for j in range(N_STATE):
+    for j in range(L.N_STATE):
         tmp[j] = s[j] + half * k2[j]
     d3 = _steer(p, out, n, 0.5, dt, tmp)
     vehicle_rhs(t + half, tmp, d3, p, road_z, road_geom, wind_u, wind_w, wind_geom, deck_wx, win, deck_geom, k3, none)
-    for j in range(N_STATE):
+    for j in range(L.N_STATE):
         tmp[j] = s[j] + dt * k3[j]
     _blend(win0, win1, 1.0, win)
     d4 = _steer(p, out, n, 1.0, dt, tmp)
     vehicle_rhs(t + dt, tmp, d4, p, road_z, road_geom, wind_u, wind_w, wind_geom, deck_wx, win, deck_geom, k4, none)
-    for j in range(N_STATE):
+    for j in range(L.N_STATE):
         s[j] += dt / 6.0 * (k1[j] + 2.0 * k2[j] + 2.0 * k3[j] + k4[j])
 
 
@@ -794,7 +907,7 @@ def record_state(n, dt, s, p, road_z, road_geom, wind_u, wind_w, wind_geom, deck
 
 def no_deck() -> tuple[np.ndarray, np.ndarray, np.ndarray]:
     """The deck arguments of :func:`vehicle_rhs` on the ground."""
-    return np.zeros(0), np.zeros((0, N_WINDOW_COLS)), np.zeros(N_DECK_GEOM)
+    return np.zeros(0), np.zeros((0, L.N_WINDOW_COLS)), np.zeros(L.N_DECK_GEOM)
 
 
 @njit(cache=True, nogil=True, error_model="numpy")
@@ -826,26 +939,26 @@ def integrate_vehicle(s0, p, road_z, road_geom, wind_u, wind_w, wind_geom, n_ste
         How the run ended (layout.END_*): completed, non-finite state, rolled over (|roll|
         past ``p[P_ROLL_LIMIT]``) or off the road (|Y - target| past ``p[P_LATERAL_LIMIT]``).
     """
-    out = np.zeros((n_steps + 1, N_OUT))
+    out = np.zeros((n_steps + 1, L.N_OUT))
     s = s0.copy()
-    k1 = np.empty(N_STATE)
-    k2 = np.empty(N_STATE)
-    k3 = np.empty(N_STATE)
-    k4 = np.empty(N_STATE)
-    tmp = np.empty(N_STATE)
+    k1 = np.empty(L.N_STATE)
+    k2 = np.empty(L.N_STATE)
+    k3 = np.empty(L.N_STATE)
+    k4 = np.empty(L.N_STATE)
+    tmp = np.empty(L.N_STATE)
     deck_wx = np.zeros(0)
-    win = np.zeros((0, N_WINDOW_COLS))
-    deck_geom = np.zeros(N_DECK_GEOM)
+    win = np.zeros((0, L.N_WINDOW_COLS))
+    deck_geom = np.zeros(L.N_DECK_GEOM)
     none = np.empty(0)
     for n in range(n_steps):
         rk4_step(n, dt, s, p, road_z, road_geom, wind_u, wind_w, wind_geom, deck_wx, win, win, deck_geom, out,
                  k1, k2, k3, k4, tmp, win, none)
         end = end_state(s, p)
-        if end == END_NON_FINITE:
+        if end == L.END_NON_FINITE:
             return out[: n + 1], s, end
-        if end != END_COMPLETED:
+        if end != L.END_COMPLETED:
             record_state(n + 1, dt, s, p, road_z, road_geom, wind_u, wind_w, wind_geom, deck_wx, win, deck_geom,
                          out, k1)
             return out[: n + 2], s, end
     record_state(n_steps, dt, s, p, road_z, road_geom, wind_u, wind_w, wind_geom, deck_wx, win, deck_geom, out, k1)
-    return out, s, END_COMPLETED
+    return out, s, L.END_COMPLETED

@@ -9,6 +9,7 @@ wind from the right, W1/W2 upwind and W3/W4 downwind.
 from __future__ import annotations
 
 from ..aerodynamics.tower_shielding import TOWER_BLOCK
+from ..bridge.deck_surface import N_WINDOW_COLS, W_RX, W_RY, W_UY, W_UZ, W_VRX, W_VRY, W_VUY, W_VUZ  # noqa: F401 (passed on)
 
 # ---- state vector (27) --------------------------------------------------------------
 S_X, S_Y, S_Z = 0, 1, 2            # body cg position in the earth frame (ECS) [m]
@@ -18,10 +19,17 @@ S_WX, S_WY, S_WZ = 8, 9, 10        # body angular velocity in VCS [rad/s]
 S_WHEEL0 = 11                      # per wheel i: y_i, z_i, ydot_i, zdot_i at S_WHEEL0 + 4 i
 N_STATE = 27
 
+# the wheels (thesis 4.7.1) and the components of a wheel's block of the state, relative to
+# the body (VCS): y_i, z_i of the wheel centre from its nominal position [m] and their rates [m/s]
+WHEEL_FR, WHEEL_RR, WHEEL_FL, WHEEL_RL = 0, 1, 2, 3   # W1 front-right .. W4 rear-left
+N_WHEELS = 4
+WHEEL_Y, WHEEL_Z, WHEEL_VY, WHEEL_VZ = 0, 1, 2, 3     # offsets in the wheel's block
+N_WHEEL_STATE = 4
+
 
 def s_wheel(i: int, k: int) -> int:
-    """State index of wheel i (0..3), component k (0 y, 1 z, 2 ydot, 3 zdot)."""
-    return S_WHEEL0 + 4 * i + k
+    """State index of wheel i (0..3), component k (WHEEL_Y, WHEEL_Z, WHEEL_VY, WHEEL_VZ)."""
+    return S_WHEEL0 + N_WHEEL_STATE * i + k
 
 
 # ---- parameters ---------------------------------------------------------------------
@@ -61,6 +69,11 @@ P_LATERAL_LIMIT = P_LAMBDA3 + 2  # |Y - target| beyond which the run ends: off t
 N_PARAM = P_LAMBDA3 + 3
 
 C_S, C_L, C_P, C_Y, C_R = 0, 1, 2, 3, 4
+N_POLY = 4                      # constants c0..c3 of each coefficient's cubic in P_COEF etc.
+
+# ---- grid geometry of the road (road_geom) and of the turbulent wind field (wind_geom) --
+RG_X0, RG_DX, RG_Y0, RG_DY = 0, 1, 2, 3   # road: first column's X, spacing; first line's Y, spacing [m]
+WG_X0, WG_DX, WG_T0, WG_DT = 0, 1, 2, 3   # wind: first point's x, spacing [m]; first time, time step [s]
 
 # ---- recorded output channels --------------------------------------------------------
 O_T = 0
@@ -101,6 +114,6 @@ D_SURFACE_DZ = 3                # height of the road surface above the deck's ax
 D_DECK_AERO = 4                 # 1.0: on the deck the vehicle uses the deck coefficient set
 D_LENGTH = 5                    # deck length [m]
 N_DECK_GEOM = 6
-# columns of the deck window: nodal uy, uz, rx, ry and their rates at the stage time
-W_UY, W_UZ, W_RX, W_RY, W_VUY, W_VUZ, W_VRX, W_VRY = 0, 1, 2, 3, 4, 5, 6, 7
-N_WINDOW_COLS = 8
+# columns of the deck window (nodal uy, uz, rx, ry and their rates at the stage time): W_UY ..
+# W_VRY and N_WINDOW_COLS, defined with the deck's kinematics in bridge.deck_surface and
+# imported from there above

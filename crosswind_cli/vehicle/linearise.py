@@ -29,6 +29,23 @@ BODY_COORDS = {
 
 @dataclass(frozen=True)
 class Mode:
+    """An oscillatory mode of the linearised lorry (thesis 4.7.3.1).
+
+    Attributes
+    ----------
+    frequency_hz : float
+        Damped natural frequency Im(lambda) / 2 pi [Hz].
+    undamped_hz : float
+        |lambda| / 2 pi [Hz].
+    damping_ratio : float
+        -Re(lambda) / |lambda| [-].
+    dominant : str
+        The body coordinate ('lateral', 'vertical', 'roll', 'pitch', 'yaw') or 'wheel' with
+        the largest scaled amplitude.
+    participation : dict of str to float
+        Each coordinate's share of the scaled amplitudes [-], summing to 1.
+    """
+
     frequency_hz: float  # damped natural frequency [Hz]
     undamped_hz: float  # |lambda| / 2 pi [Hz]
     damping_ratio: float  # [-]
@@ -37,13 +54,52 @@ class Mode:
 
 
 def jacobian(case: CaseConfig, eps: float = 1e-7) -> tuple[np.ndarray, np.ndarray]:
-    """Central-difference Jacobian of the state derivative at the static equilibrium."""
+    """Central-difference Jacobian of the state derivative at the static equilibrium.
+
+    Parameters
+    ----------
+    case : CaseConfig
+        The case (the vehicle, its speed, road and wind; its ``seed`` for the road).
+    eps : float
+        Relative perturbation of each state [-].
+
+    Returns
+    -------
+    J : ndarray (layout.N_STATE, layout.N_STATE)
+        d(ds/dt)/ds with the driver off [SI units of each state per unit state].
+    s0 : ndarray (layout.N_STATE,)
+        The equilibrium state linearised about.
+
+    Raises
+    ------
+    ConfigError
+        If the case cannot be prepared (no equilibrium, time step beyond the RK4 limit).
+    """
     p, road_z, road_geom, wind, s0 = prepare(case, case.seed)
     return state_jacobian(p, road_z, road_geom, wind, s0, eps), s0
 
 
 def natural_modes(case: CaseConfig) -> list[Mode]:
-    """Oscillatory modes of the linearised lorry, lowest frequency first."""
+    """Oscillatory modes of the linearised lorry, lowest frequency first.
+
+    The eigenvalues of the Jacobian (the road position X left out) with a positive
+    imaginary part; angles are scaled by the half track (roll) and the mean axle distance
+    (pitch, yaw) to compare with displacements when naming the dominant coordinate.
+
+    Parameters
+    ----------
+    case : CaseConfig
+        The case.
+
+    Returns
+    -------
+    list of Mode
+        The modes, by damped frequency.
+
+    References
+    ----------
+    Thesis 4.7.3.1 (natural frequencies of the lorry, 1.94 Hz vertical and 2.54 Hz roll).
+    """
     J, _ = jacobian(case)
     # the position along the road is not a dynamic coordinate
     keep = [i for i in range(L.N_STATE) if i != L.S_X]
@@ -81,6 +137,18 @@ def natural_modes(case: CaseConfig) -> list[Mode]:
 
 
 def eigenvalues(case: CaseConfig) -> np.ndarray:
+    """Eigenvalues of the linearised lorry (road position X left out).
+
+    Parameters
+    ----------
+    case : CaseConfig
+        The case.
+
+    Returns
+    -------
+    ndarray of complex
+        Eigenvalues lambda [1/s] of the Jacobian at the static equilibrium, driver off.
+    """
     J, _ = jacobian(case)
     keep = [i for i in range(L.N_STATE) if i != L.S_X]
     return np.linalg.eigvals(J[np.ix_(keep, keep)])

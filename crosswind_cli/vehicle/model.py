@@ -17,9 +17,9 @@ import numpy as np
 from scipy import optimize
 
 from ..aerodynamics.coefficients import pack_coefficients
-from ..config.loading import ConfigError
 from ..config.models import CaseConfig
 from ..constants import GRAVITY
+from ..errors import ConfigError
 from ..road.roughness import RoadGrid
 from ..wind.inputs import WindInput
 from . import layout as L
@@ -31,19 +31,70 @@ class EquilibriumError(ConfigError):
 
 
 def tipping_angle(vp) -> float:
-    """Static tipping angle atan(b_1 / (h_a + h_1)) [rad]: the roll at which the cg passes over
-    the tyres of one side (the cg stands h_1 above the wheel centres, h_a above the road)."""
+    """Static tipping angle atan(b_1 / (h_a + h_1)): the roll at which the cg passes over the
+    tyres of one side (the cg stands h_1 above the wheel centres, h_a above the road).
+
+    Parameters
+    ----------
+    vp : VehicleParameters
+        Half track b_1, tyre radius h_a and cg height above the suspension points h_1 [m].
+
+    Returns
+    -------
+    float
+        The tipping angle [rad].
+
+    References
+    ----------
+    Thesis 4.2.1 and Table 4.2 (the geometry b_1, h_1, h_a of the lorry).
+    """
     return math.atan(vp.half_track / (vp.tyre_radius + vp.cg_to_suspension_height))
 
 
 def rollover_angle(case: CaseConfig) -> float:
-    """|Roll| at which a run ends as rolled over [rad] (simulation.rollover_angle)."""
+    """|Roll| at which a run ends as rolled over.
+
+    Parameters
+    ----------
+    case : CaseConfig
+        The case (``simulation.rollover_angle`` [rad], or null, and the vehicle).
+
+    Returns
+    -------
+    float
+        ``simulation.rollover_angle``, or the :func:`tipping_angle` of the vehicle when
+        that is null [rad].
+    """
     given = case.simulation.rollover_angle
     return float(given) if given is not None else tipping_angle(case.vehicle.parameters)
 
 
 def pack_parameters(case: CaseConfig, wind: WindInput) -> np.ndarray:
-    """The kernel's parameter array for a case (layout.P_*)."""
+    """The kernel's parameter array for a case.
+
+    The lorry's parameters, the suspensions' static preloads (the body weight split by the
+    lever rule front/rear and equally left/right), the wheels' positions, the aerodynamic
+    coefficient sets on the ground and on the deck, the wind, the towers' shielding, the
+    driver and the run's limits.
+
+    Parameters
+    ----------
+    case : CaseConfig
+        The case (with a vehicle).
+    wind : WindInput
+        The packed wind of the run.
+
+    Returns
+    -------
+    ndarray (layout.N_PARAM,)
+        Parameters at the indices ``layout.P_*``, SI units (the driver's delay in steps).
+
+    References
+    ----------
+    Thesis 4.2 (the vehicle model, Table 4.2), 4.3.3 (quasi-steady wind forces, equations
+    4.41-4.43, Table 4.1), 4.5 (the driver, equation 4.52), 6.5 (the coefficients on the
+    deck, Table 6.4) and 8.4 (the towers' shielding).
+    """
     vp = case.vehicle.parameters
     p = np.zeros(L.N_PARAM)
     p[L.P_MASS] = vp.body_mass
@@ -125,12 +176,42 @@ def pack_parameters(case: CaseConfig, wind: WindInput) -> np.ndarray:
 
 
 def road_arrays(road: RoadGrid) -> tuple[np.ndarray, np.ndarray]:
-    """Road heights and grid (x0, dx, y0, dy) as the kernel takes them."""
+    """Road heights and grid as the kernel takes them.
+
+    Parameters
+    ----------
+    road : RoadGrid
+        The road realisation.
+
+    Returns
+    -------
+    road_z : ndarray (ny, nx)
+        Heights [m], float64, C-contiguous.
+    road_geom : ndarray (4,)
+        (x0, dx, y0, dy) of the grid [m].
+    """
     return np.ascontiguousarray(road.z, dtype=np.float64), np.array([road.x0, road.dx, road.y0, road.dy])
 
 
 def nominal_state(p: np.ndarray, lateral_position: float = 0.0) -> np.ndarray:
-    """State at rest on a level road with undeflected suspensions (the static guess)."""
+    """State at rest on a level road with undeflected suspensions (the static guess).
+
+    Each tyre is compressed by its corner's preload plus the wheel's weight; the body's cg
+    stands h_1 above the lever-rule mean of the front and rear wheel heights, pitched by
+    their difference.
+
+    Parameters
+    ----------
+    p : ndarray (layout.N_PARAM,)
+        Packed parameters (:func:`pack_parameters`).
+    lateral_position : float
+        Lateral position Y of the cg [m].
+
+    Returns
+    -------
+    ndarray (layout.N_STATE,)
+        The state (``layout.S_*``); velocities zero.
+    """
     s = np.zeros(L.N_STATE)
     mw = p[L.P_MW : L.P_MW + 4]
     tyre_load = p[L.P_PRELOAD : L.P_PRELOAD + 4] + mw * p[L.P_G]
@@ -159,8 +240,36 @@ def static_equilibrium(
     Solves for the body height, roll and pitch and the four wheels' vertical deflections
     such that the vertical, roll, pitch and wheel-vertical accelerations vanish (lateral
     states at zero: with a steady crosswind there is no static lateral balance, and the
-    settling period before the gust lets the lateral motion settle). The steady mean wind,
-    if any, is included; a gust is not yet on.
+    settling period before the gust lets the lateral motion settle). The right-hand side is
+    evaluated just before t = 0, i.e. before ``wind.onset`` (>= 0): neither the mean wind
+    nor a gust is on, only the aerodynamic loads of the forward speed in still air. When
+    the rough road at the start has no exact equilibrium, the level road's is used.
+
+    Parameters
+    ----------
+    p : ndarray (layout.N_PARAM,)
+        Packed parameters (:func:`pack_parameters`).
+    road_z, road_geom : ndarray
+        Road heights [m] and grid (x0, dx, y0, dy) [m] (:func:`road_arrays`).
+    wind : WindInput
+        The packed wind of the run.
+    lateral_position : float
+        Lateral position Y of the cg [m].
+
+    Returns
+    -------
+    ndarray (layout.N_STATE,)
+        The equilibrium state.
+
+    Raises
+    ------
+    EquilibriumError
+        If there is no static equilibrium on the level road either.
+
+    References
+    ----------
+    Thesis 4.2.4 (equations of motion of the body and the wheel-tyres) and 4.6.1 (the first
+    5.0 s let the moving vehicle reach a stable status).
     """
     s0 = nominal_state(p, lateral_position)
     unknowns = [L.S_Z, L.S_ROLL, L.S_PITCH] + [L.s_wheel(i, 1) for i in range(4)]

@@ -1,22 +1,22 @@
-"""One simulation of the lorry on the ground: config -> arrays -> RK4 kernel -> histories
-and safety metrics (thesis 4.6.1, Figure 4.9). The runner of every kind of case (ground,
+"""One simulation of the lorry on the ground (thesis 4.6, Figures 4.9 and 4.10): config ->
+arrays -> RK4 kernel -> histories, safety metrics and ride comfort. The runner of every kind of case (ground,
 crossing, bridge alone) is :mod:`crosswind_cli.simulation`.
 """
 
 from __future__ import annotations
 
 import dataclasses
-import json
 import math
-import threading
-from collections import OrderedDict
 from dataclasses import dataclass, field
 
 import numpy as np
 
+from ..assessment.ride import ComfortResult, assess_comfort, comfort_not_evaluated
 from ..assessment.safety import SafetyMetrics, assess_safety, load_transfer_ratios, not_assessed
-from ..config.loading import ConfigError
+from ..cache import KeyedCache, cache_key
 from ..config.models import CaseConfig
+from ..config.units import kmh
+from ..errors import ConfigError
 from ..road.roughness import RoadGrid, build_road
 from ..seeds import STREAM_ROAD, STREAM_WIND, stream_rng
 from ..wind.inputs import build_wind_input
@@ -25,24 +25,32 @@ from . import layout as L
 from .kernel import integrate_vehicle
 from .model import pack_parameters, road_arrays, static_equilibrium
 
-_ROAD_CACHE: OrderedDict[str, RoadGrid] = OrderedDict()
-_ROAD_CACHE_SIZE = 32  # a critical sweep's realisations each keep their road while its points run
-_ROAD_LOCK = threading.Lock()
+ROADS: KeyedCache[RoadGrid] = KeyedCache(32, "road realisations")
+"""Road realisations by road config and seed (a critical sweep's realisations each keep their
+road while its points run)."""
 
 
 def road_for(case: CaseConfig, seed: int) -> RoadGrid:
-    """The road realisation of a case and seed, cached in-process (it is deterministic)."""
-    key = json.dumps([case.road.model_dump(mode="json"), int(seed)], sort_keys=True)
-    with _ROAD_LOCK:
-        road = _ROAD_CACHE.get(key)
-        if road is None:
-            road = build_road(case.road, stream_rng(seed, STREAM_ROAD))
-            _ROAD_CACHE[key] = road
-            while len(_ROAD_CACHE) > _ROAD_CACHE_SIZE:
-                _ROAD_CACHE.popitem(last=False)
-        else:
-            _ROAD_CACHE.move_to_end(key)
-    return road
+    """The road realisation of a case and seed, cached in-process (it is deterministic).
+
+    Parameters
+    ----------
+    case : CaseConfig
+        The case (its ``road``).
+    seed : int
+        Seed of the road's random stream.
+
+    Returns
+    -------
+    RoadGrid
+        Road heights [m] on the grid (cached; do not modify).
+
+    References
+    ----------
+    Thesis 4.4 (roughness in line, 4.4.1, and in plane, 4.4.2).
+    """
+    return ROADS.get(cache_key(case.road.model_dump(mode="json"), int(seed)),
+                     lambda: build_road(case.road, stream_rng(seed, STREAM_ROAD)))
 
 
 HISTORY_CHANNELS: dict[str, tuple[int | slice, str, str]] = {
@@ -72,33 +80,59 @@ TOWER_CHANNELS: dict[str, tuple[int | slice, str, str]] = {
 
 
 @dataclass
-class RunResult:
-    """Histories and safety metrics of one run."""
+class VehicleRun:
+    """The vehicle's part of one run: its output channels, histories, verdicts and comfort.
+
+    Attributes
+    ----------
+    out : ndarray, shape (n_steps + 1, layout.N_OUT)
+        The kernel's output channels per time step (``layout.O_*``; SI units).
+    seed : int
+        Seed of the run's random streams.
+    window : (float, float)
+        Assessment window [s].
+    metrics : SafetyMetrics
+        Safety metrics in the window and how the run ended (``metrics.status``).
+    history : dict of str to ndarray
+        Named histories, units in ``HISTORY_UNITS`` (SI; angles in rad but the relative wind
+        yaw in deg).
+    comfort : ComfortResult or None
+        ISO 2631-1 ride comfort when ``comfort.enabled`` (NaN with the reason when the run did
+        not end ok).
+    end : int
+        How the kernel ended the run (``layout.END_*``).
+
+    References
+    ----------
+    Thesis 4.6.1 (safety: LTR, lateral deviation, yaw) and 4.6.2 (ride comfort).
+    """
 
     out: np.ndarray
     seed: int
     window: tuple[float, float]
     metrics: SafetyMetrics
     history: dict[str, np.ndarray] = field(default_factory=dict)
-    comfort: object | None = None  # assessment.ride.ComfortResult when comfort is enabled
-    bridge: object | None = None  # bridge.buffeting.BridgeRun of a crossing
-    iterations: np.ndarray | None = None  # vehicle-bridge iterations per step of a crossing
-    end: int = L.END_COMPLETED  # how the kernel ended the run (layout.END_*)
+    comfort: ComfortResult | None = None
+    end: int = L.END_COMPLETED
 
     @property
     def status(self) -> str:
-        """How the run ended (assessment.safety.RUN_STATUSES)."""
+        """How the run ended: one of ``assessment.safety.RUN_STATUSES``."""
         return self.metrics.status
 
     def point_metrics(self) -> dict:
-        """The per-point metrics a sweep records: safety, and comfort when evaluated."""
+        """The per-point metrics a sweep records: safety, and comfort when evaluated.
+
+        Returns
+        -------
+        dict
+            Metric name to value (units in ``assessment.safety.METRIC_UNITS`` and
+            ``assessment.ride.COMFORT_UNITS``).
+        """
         out = self.metrics.as_dict()
         if self.comfort is not None:
             out.update(self.comfort.metrics())
         return out
-
-    def channel(self, name: str) -> np.ndarray:
-        return self.history[name]
 
 
 FIELD_MARGIN = 20.0
@@ -106,15 +140,52 @@ FIELD_MARGIN = 20.0
 
 
 def field_extent(case: CaseConfig, min_length: float = 0.0) -> tuple[float, float]:
-    """Road length [m] and duration [s] a turbulent field must cover for this run; at least
-    ``min_length`` of road (a bridge's far end) [m]."""
+    """Road length and duration a turbulent field must cover for this run.
+
+    Parameters
+    ----------
+    case : CaseConfig
+        The case (vehicle speed [m/s], end time [s]).
+    min_length : float
+        Road the field must cover at least (a bridge's far end) [m].
+
+    Returns
+    -------
+    length : float
+        max(speed x end time, min_length) + ``FIELD_MARGIN`` [m].
+    duration : float
+        End time + 1 [s].
+    """
     t_end = case.end_time()
     return max(case.vehicle.speed * t_end, min_length) + FIELD_MARGIN, t_end + 1.0
 
 
 def wind_field_for(case: CaseConfig, seed: int, min_length: float = 0.0):
-    """The turbulent field of a case (None without turbulence), cached in-process; it covers
-    at least ``min_length`` of road [m]."""
+    """The turbulent field of a case, cached in-process.
+
+    Parameters
+    ----------
+    case : CaseConfig
+        The case (``wind.turbulence``, ``wind.mean_speed`` [m/s]).
+    seed : int
+        Seed of the wind's random streams.
+    min_length : float
+        Road the field must cover at least [m].
+
+    Returns
+    -------
+    TurbulentField or None
+        Fluctuations u, w [m/s] along the road; None without turbulence.
+
+    Raises
+    ------
+    ConfigError
+        If a given ``turbulence.length`` or ``duration`` does not cover the run.
+
+    References
+    ----------
+    Thesis 4.3.1 (spectral representation, equations 4.29-4.35).
+    """
     turb = case.wind.turbulence
     if turb is None:
         return None
@@ -134,8 +205,33 @@ def wind_field_for(case: CaseConfig, seed: int, min_length: float = 0.0):
 
 
 def check_time_step(case: CaseConfig, p: np.ndarray | None = None, wind=None, where: str = "") -> float:
-    """The RK4 stability limit of the case's vehicle [s]; a larger ``simulation.time_step``
-    raises ConfigError naming the limit (``vehicle.stability``)."""
+    """The RK4 stability limit of the case's vehicle, checked against ``simulation.time_step``.
+
+    Parameters
+    ----------
+    case : CaseConfig
+        The case.
+    p : ndarray, optional
+        Its packed parameters, if already made (then ``wind`` too).
+    wind : WindInput, optional
+        Its packed wind.
+    where : str
+        Prefix of the error message (e.g. a sweep point).
+
+    Returns
+    -------
+    float
+        The limit [s] (:func:`~crosswind_cli.vehicle.stability.stable_time_step`).
+
+    Raises
+    ------
+    ConfigError
+        If ``simulation.time_step`` exceeds the limit (the message names it).
+
+    References
+    ----------
+    Thesis 4.6.1 (fourth-order Runge-Kutta).
+    """
     from .stability import stable_time_step
 
     if p is None:
@@ -147,16 +243,43 @@ def check_time_step(case: CaseConfig, p: np.ndarray | None = None, wind=None, wh
         prefix = f"{where}: " if where else ""
         raise ConfigError(
             f"{prefix}simulation.time_step: {dt:g} s is beyond the RK4 stability limit {limit:.4g} s of this "
-            f"vehicle (its stiffest mode, at {case.vehicle.speed * 3.6:.4g} km/h); use at most {limit:.4g} s "
+            f"vehicle (its stiffest mode, at {kmh(case.vehicle.speed):.4g} km/h); use at most {limit:.4g} s "
             "(0.001-0.002 s are the tested values)"
         )
     return limit
 
 
 def prepare(case: CaseConfig, seed: int, min_length: float = 0.0, road_seed: int | None = None):
-    """Pack a case into the kernel's arrays (done once per run, outside the kernel); the wind
-    field covers at least ``min_length`` of road [m]; the road draws from ``road_seed`` when
-    given (else from ``seed``). A time step beyond the kernel's stable range is refused."""
+    """Pack a case into the kernel's arrays (done once per run, outside the kernel).
+
+    Parameters
+    ----------
+    case : CaseConfig
+        The case.
+    seed : int
+        Seed of the run's random streams.
+    min_length : float
+        Road the wind field must cover at least [m].
+    road_seed : int, optional
+        Seed of the road alone; ``seed`` by default.
+
+    Returns
+    -------
+    p : ndarray (layout.N_PARAM,)
+        Packed parameters.
+    road_z, road_geom : ndarray
+        Road heights [m] and grid (x0, dx, y0, dy) [m].
+    wind : WindInput
+        The packed wind.
+    s0 : ndarray (layout.N_STATE,)
+        The initial state, the static equilibrium at the start.
+
+    Raises
+    ------
+    ConfigError
+        If the time step is beyond the kernel's stable range, the field does not cover the
+        run, or the vehicle has no static equilibrium (``EquilibriumError``).
+    """
     wind = build_wind_input(case.wind, wind_field_for(case, seed, min_length))
     p = pack_parameters(case, wind)
     check_time_step(case, p, wind)
@@ -165,7 +288,7 @@ def prepare(case: CaseConfig, seed: int, min_length: float = 0.0, road_seed: int
     return p, road_z, road_geom, wind, s0
 
 
-def simulate_ground(case: CaseConfig, seed: int | None = None, road_seed: int | None = None) -> RunResult:
+def simulate_ground(case: CaseConfig, seed: int | None = None, road_seed: int | None = None) -> VehicleRun:
     """Run one case of the vehicle on the ground (the road, its wind and towers; no bridge).
 
     Parameters
@@ -177,6 +300,23 @@ def simulate_ground(case: CaseConfig, seed: int | None = None, road_seed: int | 
         Seed of the point's random streams; the case's ``seed`` by default.
     road_seed : int, optional
         Seed of the road alone (a fragility sweep keeps one road for all wind realisations).
+
+    Returns
+    -------
+    VehicleRun
+        The run's output channels, histories, safety metrics and comfort.
+
+    Raises
+    ------
+    ValueError
+        If the case has a bridge.
+    ConfigError
+        If the case cannot be prepared (:func:`prepare`).
+
+    References
+    ----------
+    Thesis 4.6 and Figures 4.9-4.10 (the safety and comfort analyses of the vehicle on the
+    ground, fourth-order Runge-Kutta).
     """
     if case.bridge is not None:
         raise ValueError("simulate_ground: the case has a bridge; run it with crosswind_cli.simulation.simulate")
@@ -186,11 +326,29 @@ def simulate_ground(case: CaseConfig, seed: int | None = None, road_seed: int | 
     n_steps = int(round(case.end_time() / dt))
     out, _, end = integrate_vehicle(s0, p, road_z, road_geom, wind.field_u, wind.field_w, wind.field_geom, n_steps,
                                     dt)
-    return run_result(case, seed, out, s0, end)
+    return vehicle_run(case, seed, out, s0, end)
 
 
 def tower_window_mask(case: CaseConfig, body_X: np.ndarray) -> np.ndarray:
-    """True while the cg is within half of towers.window_widths tower widths of a tower (8.5)."""
+    """Assessment window of a tower passage: where the cg is near a tower.
+
+    Parameters
+    ----------
+    case : CaseConfig
+        A case with ``towers`` (positions [m], width [m], window_widths [-]).
+    body_X : ndarray
+        The cg's positions along the road [m].
+
+    Returns
+    -------
+    ndarray of bool
+        True while the cg is within half of ``towers.window_widths`` tower widths of a
+        tower's centre.
+
+    References
+    ----------
+    Thesis 8.5 (safety criteria of the vehicle passing by a tower).
+    """
     half = 0.5 * case.towers.window_widths * case.towers.width
     mask = np.zeros(body_X.shape, dtype=bool)
     for x in case.tower_positions():
@@ -211,6 +369,26 @@ def assess_run(case: CaseConfig, history: dict[str, np.ndarray], end: int) -> Sa
     is ``lost_before_window``: its verdicts do not measure the gust or the tower and are not
     counted. Within the window, rolling over is overturning (the run ends there, so the
     LTRs are those up to then) and leaving the lane a course deviation.
+
+    Parameters
+    ----------
+    case : CaseConfig
+        The case (window, thresholds, lane width [m]).
+    history : dict of str to ndarray
+        The run's histories (``t`` [s], ``lateral_displacement`` [m], ``yaw`` [rad],
+        ``wheel_Fz`` [N], ``wind_Y`` [m/s], ``body_X`` [m]).
+    end : int
+        How the kernel ended the run (``layout.END_*``).
+
+    Returns
+    -------
+    SafetyMetrics
+        The verdicts, their times [s] and the run's ``status``.
+
+    References
+    ----------
+    Thesis 4.6.1 (criteria after Baker 1986: LTR, equations 4.53-4.54, lateral deviation
+    0.5 m, yaw 0.2 rad) and 8.5.
     """
     t = history["t"]
     t_end = float(t[-1])
@@ -245,8 +423,32 @@ def assess_run(case: CaseConfig, history: dict[str, np.ndarray], end: int) -> Sa
     return dataclasses.replace(metrics, status=status, time_lost=t_lost, **changes)
 
 
-def run_result(case: CaseConfig, seed: int, out: np.ndarray, s0: np.ndarray, end: int = L.END_COMPLETED) -> RunResult:
-    """Histories, safety metrics and (when on) comfort of the kernel's output channels."""
+def vehicle_run(case: CaseConfig, seed: int, out: np.ndarray, s0: np.ndarray, end: int = L.END_COMPLETED) -> VehicleRun:
+    """Histories, safety metrics and (when on) comfort of the kernel's output channels.
+
+    Parameters
+    ----------
+    case : CaseConfig
+        The case.
+    seed : int
+        Seed of the run.
+    out : ndarray (n_steps + 1, layout.N_OUT)
+        The kernel's output channels.
+    s0 : ndarray (layout.N_STATE,)
+        The initial state (the lane position the lateral displacement is measured from).
+    end : int
+        How the kernel ended the run (``layout.END_*``).
+
+    Returns
+    -------
+    VehicleRun
+        Histories (units in ``HISTORY_UNITS``), with the load transfer ratios and the
+        lateral displacement, the safety metrics and the comfort.
+
+    References
+    ----------
+    Thesis 4.6.1 (equations 4.53-4.54) and 4.6.2 (equation 4.55, ISO 2631-1:1997).
+    """
     history = {name: out[:, col] for name, (col, _, _) in HISTORY_CHANNELS.items()}
     if case.towers is not None:
         history |= {name: out[:, col] for name, (col, _, _) in TOWER_CHANNELS.items()}
@@ -258,14 +460,12 @@ def run_result(case: CaseConfig, seed: int, out: np.ndarray, s0: np.ndarray, end
     metrics = assess_run(case, history, end)
     comfort = None
     if case.comfort.enabled:
-        from ..assessment.ride import assess_comfort, comfort_not_evaluated
-
         if metrics.status == "ok" and end == L.END_COMPLETED:
             comfort = assess_comfort(history["t"], history["body_X"], history["seat_ay"], history["seat_az"],
                                      history["steer"], case.comfort)
         else:
             comfort = comfort_not_evaluated(metrics.status)
-    return RunResult(out=out, seed=seed, window=case.window_bounds(), metrics=metrics, history=history,
+    return VehicleRun(out=out, seed=seed, window=case.window_bounds(), metrics=metrics, history=history,
                      comfort=comfort, end=end)
 
 

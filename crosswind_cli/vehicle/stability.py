@@ -25,7 +25,26 @@ from .kernel import no_deck, vehicle_rhs
 
 
 def state_jacobian(p, road_z, road_geom, wind, s0, eps: float = 1e-7) -> np.ndarray:
-    """Central-difference Jacobian d(ds/dt)/ds of the kernel at state ``s0``, driver off."""
+    """Central-difference Jacobian d(ds/dt)/ds of the kernel at state ``s0``, driver off.
+
+    Parameters
+    ----------
+    p : ndarray (layout.N_PARAM,)
+        Packed parameters (copied; the driver is switched off in the copy).
+    road_z, road_geom : ndarray
+        Road heights [m] and grid (x0, dx, y0, dy) [m].
+    wind : WindInput
+        The packed wind.
+    s0 : ndarray (layout.N_STATE,)
+        The state linearised about.
+    eps : float
+        Relative step of each state, h = eps max(1, |s0_j|) [-].
+
+    Returns
+    -------
+    ndarray (layout.N_STATE, layout.N_STATE)
+        The Jacobian at t = 0 [SI units of each state derivative per unit state].
+    """
     p = p.copy()
     p[L.P_DRIVER_ON] = 0.0
     n = L.N_STATE
@@ -47,7 +66,22 @@ def state_jacobian(p, road_z, road_geom, wind, s0, eps: float = 1e-7) -> np.ndar
 
 
 def rk4_amplification(z: np.ndarray) -> np.ndarray:
-    """|R(z)| of the classical RK4 method [-]."""
+    """Modulus of the stability polynomial of the classical RK4 method.
+
+    Parameters
+    ----------
+    z : ndarray of complex
+        z = lambda dt [-].
+
+    Returns
+    -------
+    ndarray
+        |1 + z + z^2/2 + z^3/6 + z^4/24| [-].
+
+    References
+    ----------
+    Hairer, E. and Wanner, G. *Solving Ordinary Differential Equations II*, IV.2.
+    """
     return np.abs(1 + z + z**2 / 2 + z**3 / 6 + z**4 / 24)
 
 
@@ -56,6 +90,22 @@ def rk4_step_limit(eigenvalues: np.ndarray) -> float:
 
     Eigenvalues with a positive real part (a mode that grows in the physics itself, such as
     the neutral yaw of a vehicle without a driver) and near-zero ones set no limit.
+
+    Parameters
+    ----------
+    eigenvalues : array_like of complex
+        Eigenvalues of the linearised system [1/s].
+
+    Returns
+    -------
+    float
+        The limit [s] (the smallest over the eigenvalues, found by bisection along each
+        ray z = dt lambda), ``inf`` when no eigenvalue sets one.
+
+    References
+    ----------
+    Hairer, E. and Wanner, G. *Solving Ordinary Differential Equations II*, IV.2 (the
+    stability region of explicit Runge-Kutta methods).
     """
     best = np.inf
     for lam in np.asarray(eigenvalues, dtype=complex):
@@ -98,7 +148,32 @@ def _limit_of(p_bytes: bytes, wind_key: tuple) -> float:
 
 
 def stable_time_step(p: np.ndarray, wind) -> float:
-    """The RK4 stability limit of the time step [s] for the packed parameters ``p`` (cached)."""
+    """The RK4 stability limit of the time step for the packed parameters (cached).
+
+    Evaluated at the static equilibrium on a level road in still air (no gust, no field, no
+    mean wind), driver off.
+
+    Parameters
+    ----------
+    p : ndarray (layout.N_PARAM,)
+        Packed parameters (:func:`~crosswind_cli.vehicle.model.pack_parameters`).
+    wind : WindInput
+        The packed wind (only its side is used).
+
+    Returns
+    -------
+    float
+        The largest stable time step [s].
+
+    Raises
+    ------
+    EquilibriumError
+        If the vehicle has no static equilibrium on the level road.
+
+    References
+    ----------
+    Thesis 4.6.1 (fourth-order Runge-Kutta for the vehicle).
+    """
     q = np.array(p, dtype=np.float64)
     # the limit is that of the still air at the start: no gust, no field
     for k in (L.P_GUST_SPEED, L.P_FIELD_ON, L.P_WIND_MEAN, L.P_WIND_VERT):

@@ -29,7 +29,16 @@ class WindInput:
     gust_speed, gust_on, gust_off : float
         Gust speed [m/s] and its on/off times [s] (off <= on means no gust).
     field_u, field_w : ndarray (nx, nt)
-        Turbulent fluctuations [m/s] on the grid ``field_geom`` = (x0, dx, t0, dt) [m, m, s, s].
+        Turbulent fluctuations [m/s] on the grid ``field_geom`` = (x0, dx, t0, dt) [m, m, s, s];
+        a (1, 1) array of zeros when there is no field.
+    field_geom : ndarray (4,)
+        (x0, dx, t0, dt) of the field's grid [m, m, s, s].
+    onset : float
+        Time from which the mean wind and the turbulence act [s].
+
+    References
+    ----------
+    Thesis 4.3 and 4.6.1 (the gust, after Baker 1986); 4.3.1 (the turbulent field).
     """
 
     side: float
@@ -45,6 +54,7 @@ class WindInput:
 
     @property
     def has_field(self) -> bool:
+        """Whether a turbulent field is packed (the placeholder is a single zero)."""
         return self.field_u.size > 1
 
 
@@ -57,6 +67,18 @@ def build_wind_input(wind: WindConfig, field=None) -> WindInput:
         The wind section of a case.
     field : TurbulentField, optional
         The simulated fluctuations when ``wind.turbulence`` is set.
+
+    Returns
+    -------
+    WindInput
+        side +1 for wind from the right, -1 from the left; mean and vertical speeds [m/s];
+        the gust's speed [m/s] and on/off times start, start + duration [s] (0, 0, -1 for no
+        gust); the field's u, w [m/s] and grid (x0, dx, t0, dt) [m, m, s, s] (zeros on a
+        (1, 1) grid without a field); the onset [s].
+
+    References
+    ----------
+    Thesis 4.6.1 (the sudden gust, after Baker 1986); 4.3.1 (the turbulent field).
     """
     side = 1.0 if wind.from_side == "right" else -1.0
     if wind.gust is not None and wind.gust.speed > 0:

@@ -25,7 +25,27 @@ from numba import njit
 
 
 def double_indexed_frequencies(n_points: int, n_freq: int, d_omega: float) -> np.ndarray:
-    """omega_mk = (k - 1) d_omega + (m / n) d_omega, shape (n_points, n_freq) (eq. 4.32)."""
+    """omega_mk = (k - 1) d_omega + (m / n) d_omega, shape (n_points, n_freq) (eq. 4.32).
+
+    Parameters
+    ----------
+    n_points : int
+        Number of points n [-]; row m - 1 holds point m = 1..n.
+    n_freq : int
+        Number of frequencies N per point [-]; column k - 1 holds k = 1..N.
+    d_omega : float
+        Frequency step d_omega [rad per unit of s, e.g. rad/s or rad/m].
+
+    Returns
+    -------
+    numpy.ndarray
+        omega_mk [unit of ``d_omega``], shape (n_points, n_freq).
+
+    References
+    ----------
+    Thesis 4.3.1, equation 4.32 (4.4.2, equation 4.50 for the road); double-indexed
+    frequencies of the Shinozuka-Deodatis spectral representation (Deodatis 1996).
+    """
     m = np.arange(1, n_points + 1)
     k0 = np.arange(n_freq)
     return k0[None, :] * d_omega + (m[:, None] / n_points) * d_omega
@@ -42,16 +62,20 @@ def simulate_field(
 ) -> np.ndarray:
     """Sample the field at s_p = p h, p = 0..n_samples-1, where d_omega h n_samples = 2 pi.
 
+    f_j(s_p) = sum_{m<=j} sum_k amplitude_mk G_jm(omega_mk) cos(omega_mk s_p + phi_mk) for
+    every point j (4.29, 4.48), with the closed-form triangular factor G of 4.30 (4.49).
+
     Parameters
     ----------
     amplitude : ndarray (n, N)
-        sqrt(2 d_omega S(omega_mk)), S one-sided in the angular variable [unit^2 / (rad/unit of s)].
+        sqrt(2 d_omega S(omega_mk)) [unit of the field], S one-sided in the angular variable
+        [unit^2 / (rad/unit of s)].
     omega : ndarray (n, N)
         Double-indexed frequencies (:func:`double_indexed_frequencies`) [rad per unit of s].
     coherence_decay : float
         a in C = exp(-a omega Delta) [unit of s per unit of Delta].
     spacing : float
-        Delta, the distance between neighbouring points.
+        Delta, the distance between neighbouring points [unit of Delta, e.g. m].
     n_samples : int
         Length of the sample grid (the FFT length), at least 2 N.
     phases : ndarray (n, N)
@@ -62,7 +86,18 @@ def simulate_field(
     Returns
     -------
     ndarray (n, n_samples)
-        The field f_j(s_p).
+        The field f_j(s_p) [unit of ``amplitude``], point j = 1 first.
+
+    Raises
+    ------
+    ValueError
+        If ``n_samples`` is below twice the number of frequencies N.
+
+    References
+    ----------
+    Thesis 4.3.1, equations 4.29 to 4.33; 4.4.2, equations 4.48 to 4.51 (the road).
+    Spectral representation after Shinozuka (1971) with double-indexed frequencies (Deodatis
+    1996).
     """
     n, n_freq = omega.shape
     if n_samples < 2 * n_freq:
@@ -157,6 +192,26 @@ def coherence_conditioning(coherence_decay: float, spacing: float, omega_min: fl
 
     Computed from the matrix for up to 600 points; above that the bound ((1 + C)/(1 - C))^2 of
     this Kac-Murdock-Szego matrix is returned. Infinite when C rounds to 1 (coincident points).
+
+    Parameters
+    ----------
+    coherence_decay : float
+        a in C = exp(-a omega Delta) [unit of s per unit of Delta].
+    spacing : float
+        Delta, the distance between neighbouring points [unit of Delta].
+    omega_min : float
+        Lowest frequency simulated [rad per unit of s].
+    n_points : int
+        Number of points n [-].
+
+    Returns
+    -------
+    float
+        The 2-norm condition number [-]; ``math.inf`` when C >= 1.
+
+    References
+    ----------
+    Thesis 4.3.1, equations 4.30 and 4.31.
     """
     c = math.exp(-coherence_decay * spacing * omega_min)
     if c >= 1.0:

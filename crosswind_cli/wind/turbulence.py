@@ -1,4 +1,4 @@
-"""Turbulent crosswind fields along the road (thesis 4.3.1).
+"""Turbulent crosswind fields along the road (thesis 4.3.1, equations 4.29 to 4.35).
 
 u (horizontal, normal to the road) and w (vertical) at points x_j = j Delta along the road,
 sampled every dt, by the spectral representation with double-indexed frequencies and the
@@ -11,17 +11,15 @@ components are generated in two threads.
 from __future__ import annotations
 
 import contextvars
-import json
 import math
-import threading
 import warnings
-from collections import OrderedDict
 from concurrent.futures import ThreadPoolExecutor
 from dataclasses import dataclass, field
 
 import numpy as np
 import scipy.fft
 
+from ..cache import KeyedCache, cache_key
 from ..config.models import TurbulenceConfig
 from .spectra import friction_velocity, kaimal, lumley_panofsky
 from .spectral_representation import (
@@ -36,7 +34,31 @@ ILL_CONDITIONED = 1e10
 
 @dataclass(frozen=True, eq=False)
 class TurbulentField:
-    """A simulated field: u, w [m/s] on x [m] (n_x) by t [s] (n_t)."""
+    """A simulated field: u, w [m/s] on x [m] (n_x) by t [s] (n_t).
+
+    Attributes
+    ----------
+    x : numpy.ndarray
+        Positions of the points along the road, j Delta [m], shape (n_x,).
+    t : numpy.ndarray
+        Sample times, p dt [s], shape (n_t,).
+    u, w : numpy.ndarray
+        Horizontal (normal to the road) and vertical fluctuations [m/s], shape (n_x, n_t);
+        w is zero without a vertical spectrum.
+    mean_speed : float
+        Mean wind speed U(z) [m/s].
+    u_star : float
+        Shear velocity u* [m/s].
+    height : float
+        Height z of the spectra [m].
+    attrs : dict
+        Diagnostics: the coherence matrix's condition number [-], the number of frequencies
+        [-], the frequency step [rad/s], the method and the w spectrum.
+
+    References
+    ----------
+    Thesis 4.3.1, equations 4.29 to 4.35.
+    """
 
     x: np.ndarray
     t: np.ndarray
@@ -49,7 +71,7 @@ class TurbulentField:
 
     @property
     def geom(self) -> np.ndarray:
-        """(x0, dx, t0, dt) as the vehicle kernel takes it."""
+        """(x0, dx, t0, dt) as the vehicle kernel takes it [m, m, s, s]; a step is 1 on an axis of one sample."""
         dx = self.x[1] - self.x[0] if len(self.x) > 1 else 1.0
         dt = self.t[1] - self.t[0] if len(self.t) > 1 else 1.0
         return np.array([self.x[0], dx, self.t[0], dt])
@@ -82,6 +104,32 @@ def generate_field(cfg: TurbulenceConfig, mean_speed: float, length: float, dura
         Road length [m] and time [s] the field must cover.
     rng_u, rng_w : numpy.random.Generator
         Independent streams of the phases of u and w.
+
+    Returns
+    -------
+    TurbulentField
+        u (Kaimal spectrum) and w (Lumley-Panofsky, or zero without ``cfg.spectrum_w``)
+        [m/s] at x_j = j ``cfg.spacing`` [m], j = 0 .. ceil(length / spacing), and t_p = p
+        ``cfg.time_step`` [s] over at least ``duration`` (an FFT-friendly length); the
+        frequencies reach ``cfg.cutoff_frequency`` (default the Nyquist frequency)
+        [Hz], the coherence is exp(-lambda omega Delta / (2 pi U)) (4.31).
+
+    Raises
+    ------
+    ValueError
+        If ``mean_speed`` is not positive, or ``cfg.height`` does not exceed the roughness
+        length.
+
+    Warns
+    -----
+    FieldWarning
+        When the coherence matrix of neighbouring points is ill-conditioned (condition
+        number above ``ILL_CONDITIONED``) at the lowest frequency.
+
+    References
+    ----------
+    Thesis 4.3.1, equations 4.29 to 4.35; Shinozuka spectral representation with
+    double-indexed frequencies (Deodatis 1996), Kaimal and Lumley-Panofsky spectra.
     """
     if mean_speed <= 0:
         raise ValueError("turbulence needs a positive mean speed")
@@ -147,32 +195,42 @@ _IN_SWEEP: contextvars.ContextVar[bool] = contextvars.ContextVar("cw_in_sweep", 
 """True while a one-job sweep evaluates its points: each field is then generated in one
 thread, so that one job uses one core."""
 
-_CACHE: OrderedDict[str, TurbulentField] = OrderedDict()
-_CACHE_SIZE = 2
-_LOCK = threading.Lock()
-_KEY_LOCKS: dict[str, threading.Lock] = {}
+FIELDS: KeyedCache[TurbulentField] = KeyedCache(2, "turbulent wind fields")
+"""Fields by turbulence config, mean speed, extent and seed (threads of a sweep wait for the
+one being generated)."""
 
 
 def cached_field(cfg: TurbulenceConfig, mean_speed: float, length: float, duration: float, seed: int,
                  rngs) -> TurbulentField:
-    """The field of a config and seed, generated once per process (threads wait for it)."""
-    key = json.dumps([cfg.model_dump(mode="json"), mean_speed, length, duration, int(seed)], sort_keys=True)
-    with _LOCK:
-        hit = _CACHE.get(key)
-        if hit is not None:
-            _CACHE.move_to_end(key)
-            return hit
-        key_lock = _KEY_LOCKS.setdefault(key, threading.Lock())
-    with key_lock:
-        with _LOCK:
-            hit = _CACHE.get(key)
-        if hit is not None:
-            return hit
+    """The field of a config and seed, generated once per process (threads wait for it).
+
+    ``rngs()`` returns the two random generators (u and w) of the seed; it is called only
+    when the field is generated.
+
+    Parameters
+    ----------
+    cfg : TurbulenceConfig
+        Spectra, coherence, spacing and time step.
+    mean_speed : float
+        U(z) at ``cfg.height`` [m/s].
+    length, duration : float
+        Road length [m] and time [s] the field must cover.
+    seed : int
+        The seed the generators derive from [-]; part of the cache key.
+    rngs : callable
+        Returns (rng_u, rng_w), the generators of the phases of u and w.
+
+    Returns
+    -------
+    TurbulentField
+        The field (`generate_field`), shared with every caller of the same key.
+
+    References
+    ----------
+    Thesis 4.3.1.
+    """
+    def build() -> TurbulentField:
         rng_u, rng_w = rngs()
-        fld = generate_field(cfg, mean_speed, length, duration, rng_u, rng_w)
-        with _LOCK:
-            _CACHE[key] = fld
-            while len(_CACHE) > _CACHE_SIZE:
-                _CACHE.popitem(last=False)
-            _KEY_LOCKS.pop(key, None)
-        return fld
+        return generate_field(cfg, mean_speed, length, duration, rng_u, rng_w)
+
+    return FIELDS.get(cache_key(cfg.model_dump(mode="json"), mean_speed, length, duration, int(seed)), build)

@@ -46,7 +46,7 @@ def _patched(code: str, argv: list[str]) -> list[str]:
     script = (
         "import sys, errno, os, time\n"
         "import crosswind_cli.results.hdf5 as h5\n"
-        "from crosswind_cli.results import textfiles as tf\n"
+        "from crosswind_cli import atomic as tf\n"
         f"{code}\n"
         "h5.write_bytes_atomic = write\n"
         "from crosswind_cli.cli.app import main\n"

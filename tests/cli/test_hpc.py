@@ -100,6 +100,12 @@ def test_fragility_shards_merge_to_the_single_run(tmp_path):
         res = CliRunner().invoke(app, args)
         assert res.exit_code == 0, res.output
     assert (tmp_path / "fig" / "fragility.png").stat().st_size > 10_000
+    # cw show prints the fragility table the sweep printed, read back from the file
+    table = sweep(cfg, "-o", tmp_path / "again.h5", *SMALL_FRAGILITY).output
+    shown = CliRunner().invoke(app, ["show", str(ref)]).output
+    start = table.index("lognormal fragility")
+    printed = table[start:table.index("\nwrote ")].strip()
+    assert printed in shown
 
 
 def test_merge_refuses_mixed_missing_and_duplicated_shards(tmp_path):

@@ -1,5 +1,7 @@
-"""The import graph of crosswind_cli (part 9): no import circles between its modules, every
-import (module level or inside a function) counted. Read from the source by ``ast``."""
+"""The import graph of crosswind_cli (part 9): no import circles between its modules and no
+import from a lower layer to a higher one (docs/architecture.md), every import counted:
+module level or inside a function (only ``if TYPE_CHECKING:`` blocks, which never run, are
+left out). Read from the source by ``ast``."""
 
 from __future__ import annotations
 
@@ -9,7 +11,7 @@ from pathlib import Path
 ROOT = Path(__file__).resolve().parents[2] / "crosswind_cli"
 
 # circles still to break (part 9 is under way); the list may only shrink
-KNOWN_CIRCLES = [{"crosswind_cli.bridge.modes", "crosswind_cli.bridge.user_files"}]
+KNOWN_CIRCLES: list[set[str]] = []
 
 
 def import_graph() -> dict[str, set[str]]:
@@ -20,7 +22,12 @@ def import_graph() -> dict[str, set[str]]:
     graph: dict[str, set[str]] = {m: set() for m in mods}
     for m, p in mods.items():
         package = m.split(".") if p.name == "__init__.py" else m.split(".")[:-1]
-        for node in ast.walk(ast.parse(p.read_text(encoding="utf-8"))):
+        tree = ast.parse(p.read_text(encoding="utf-8"))
+        typing_only = {id(n) for block in ast.walk(tree) if _is_type_checking(block) for b in block.body
+                       for n in ast.walk(b)}
+        for node in ast.walk(tree):
+            if id(node) in typing_only:
+                continue
             targets = []
             if isinstance(node, ast.ImportFrom):
                 if node.level:
@@ -40,6 +47,46 @@ def import_graph() -> dict[str, set[str]]:
 
 
 UNRESOLVED: list[str] = []
+
+
+def _is_type_checking(node) -> bool:
+    """An ``if TYPE_CHECKING:`` block (imports for annotations only)."""
+    return isinstance(node, ast.If) and (
+        (isinstance(node.test, ast.Name) and node.test.id == "TYPE_CHECKING")
+        or (isinstance(node.test, ast.Attribute) and node.test.attr == "TYPE_CHECKING"))
+
+
+# the layers, lowest first (docs/architecture.md); a module imports only from its own layer and
+# the ones below. A name is a module or a package (everything under it); the longest match counts.
+LAYERS: list[tuple[str, tuple[str, ...]]] = [
+    ("core", ("version", "errors", "constants", "seeds", "atomic", "cache", "values")),
+    ("config", ("config",)),
+    ("inputs", ("aerodynamics", "wind", "road")),
+    ("criteria", ("comfort", "assessment")),
+    ("bridge", ("bridge",)),
+    ("vehicle", ("vehicle",)),
+    ("coupling", ("coupling",)),
+    ("runner", ("simulation",)),
+    ("sweep", ("sweep",)),
+    ("results", ("results",)),
+    ("facade", ("case", "")),  # "" is the package itself: crosswind_cli/__init__.py
+    ("presentation", ("presentation", "plot")),
+    ("study", ("study",)),
+    ("cli", ("cli",)),
+]
+
+
+def layer_of(module: str) -> int:
+    """The index in LAYERS of a module of crosswind_cli."""
+    rel = module.removeprefix("crosswind_cli").removeprefix(".")
+    best, rank = -1, None
+    for i, (_, names) in enumerate(LAYERS):
+        for name in names:
+            if (rel == name or (name and rel.startswith(name + "."))) and len(name) > best:
+                best, rank = len(name), i
+    if rank is None:
+        raise AssertionError(f"{module} is in no layer of LAYERS (docs/architecture.md): place it")
+    return rank
 
 
 def circles(graph: dict[str, set[str]]) -> list[set[str]]:
@@ -104,3 +151,15 @@ def test_physics_does_not_import_the_runner_or_the_sweep_above_it():
     for m, deps in graph.items():
         if m.startswith(("crosswind_cli.vehicle.", "crosswind_cli.coupling.")):
             assert "crosswind_cli.simulation" not in deps, m
+
+
+def test_every_module_has_a_layer():
+    for m in import_graph():
+        layer_of(m)
+
+
+def test_no_import_from_a_lower_layer_to_a_higher_one():
+    graph = import_graph()
+    upward = sorted(f"{m} ({LAYERS[layer_of(m)][0]}) imports {d} ({LAYERS[layer_of(d)][0]})"
+                    for m, deps in graph.items() for d in deps if layer_of(d) > layer_of(m))
+    assert not upward, "imports against the layers:\n" + "\n".join(upward)

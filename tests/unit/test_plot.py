@@ -15,12 +15,13 @@ pytest.importorskip("matplotlib")
 import h5py  # noqa: E402
 import numpy as np  # noqa: E402
 
+from crosswind_cli.config.case import CaseSpec  # noqa: E402
 from crosswind_cli.config.loading import ConfigError, config_sha256, resolved_yaml  # noqa: E402
 from crosswind_cli.config.models import CaseConfig  # noqa: E402
 from crosswind_cli.plot import plot_file  # noqa: E402
 from crosswind_cli.results.files import write_road, write_run, write_sweep, write_wind  # noqa: E402
 from crosswind_cli.simulation import simulate  # noqa: E402
-from crosswind_cli.sweep.studies import run_sweep  # noqa: E402
+from crosswind_cli.sweep.kinds import run_sweep  # noqa: E402
 from crosswind_cli.vehicle.simulate import road_for, wind_field_for  # noqa: E402
 
 PNG_SIGNATURE = b"\x89PNG\r\n\x1a\n"
@@ -104,7 +105,7 @@ def results_files(tmp_path_factory) -> dict[str, Path]:
     )
     case, text, sha = _case(raw)
     files["critical"] = folder / "critical.h5"
-    write_sweep(files["critical"], run_sweep(case, raw, "test", None, jobs=1), text, sha)
+    write_sweep(files["critical"], run_sweep(CaseSpec(case, raw, "test", None), jobs=1), text, sha)
 
     raw = _raw(
         simulation={"stop_after_window": True},
@@ -118,7 +119,7 @@ def results_files(tmp_path_factory) -> dict[str, Path]:
     )
     case, text, sha = _case(raw)
     files["grid"] = folder / "grid.h5"
-    write_sweep(files["grid"], run_sweep(case, raw, "test", None, jobs=1), text, sha)
+    write_sweep(files["grid"], run_sweep(CaseSpec(case, raw, "test", None), jobs=1), text, sha)
 
     raw = _raw(
         comfort={"enabled": True, "start_distance": 5.0},
@@ -129,7 +130,7 @@ def results_files(tmp_path_factory) -> dict[str, Path]:
     )
     case, text, sha = _case(raw)
     files["comfort_grid"] = folder / "comfort_grid.h5"
-    write_sweep(files["comfort_grid"], run_sweep(case, raw, "test", None, jobs=1), text, sha)
+    write_sweep(files["comfort_grid"], run_sweep(CaseSpec(case, raw, "test", None), jobs=1), text, sha)
 
     raw = _raw(
         vehicle={"speed": "60 km/h"},

@@ -6,8 +6,9 @@ import math
 
 import pytest
 
-import crosswind_cli.sweep.studies as studies
-from crosswind_cli.config.loading import ConfigError, validate_case
+import crosswind_cli.sweep.kinds as studies
+from crosswind_cli.case import Case
+from crosswind_cli.errors import ConfigError
 from crosswind_cli.seeds import point_seed, stream_rng
 from crosswind_cli.sweep.points import point_id
 
@@ -63,8 +64,7 @@ def _fake_runner(rule):
 
 def _run(raw, monkeypatch, rule):
     monkeypatch.setattr(studies, "run_points", _fake_runner(rule))
-    case = validate_case(raw, "test", None)
-    return studies.run_sweep(case, raw, "test", None)
+    return studies.run_sweep(Case.from_dict(raw, where="test"))
 
 
 def test_bisection_finds_threshold_to_resolution(monkeypatch):
@@ -101,17 +101,15 @@ def test_each_speed_simulated_once(monkeypatch):
 
 def test_sweep_over_unknown_key_is_a_config_error():
     raw = {"sweep": {"kind": "grid", "parameters": [{"path": "vehicle.sped", "values": [1]}]}}
-    case = validate_case(raw, "f.yaml", None)
+    case = Case.from_dict(raw, where="f.yaml")
     with pytest.raises(ConfigError, match=r"f\.yaml: sweep\.parameters\[0\]\.path: 'vehicle\.sped'"):
-        studies.run_sweep(case, raw, "f.yaml", None)
+        case.sweep()
 
 
 def test_grid_product_and_zip():
     raw = {"sweep": {"kind": "grid", "combine": "product", "parameters": [
         {"path": "wind.gust.speed", "values": [10, 20]}, {"path": "vehicle.speed", "values": ["50 km/h", "60 km/h", "70 km/h"]}]}}
-    case = validate_case(raw, "f", None)
-    assert len(studies.plan_grid(case, raw, "f", None)) == 6
+    assert len(studies.plan_grid(Case.from_dict(raw, where="f"))) == 6
     raw["sweep"]["combine"] = "zip"
-    case = validate_case(raw, "f", None)
     with pytest.raises(ConfigError, match="differ in length"):
-        studies.plan_grid(case, raw, "f", None)
+        Case.from_dict(raw, where="f").plan()

@@ -27,6 +27,23 @@ def thesis_set() -> ShieldingSet:
     return ShieldingSet.model_validate(d)
 
 
+def test_the_shipped_preset_is_the_reconstruction():
+    """data/shielding/thesis_tower.yaml (what configs load) holds the numbers the derivation
+    gives (to rounding across machines: the downstream width is an optimiser's result)."""
+    from crosswind_cli.config.presets import load_shielding_source
+
+    shipped = ShieldingSet.model_validate(load_shielding_source("thesis_tower"))
+    derived = thesis_set()
+    assert shipped.name == derived.name == "thesis_tower"
+    assert shipped.position_range == derived.position_range and shipped.yaw_range == derived.yaw_range
+    assert set(shipped.ratios) == set(derived.ratios)
+    for name, ratio in derived.ratios.items():
+        for part in ("sr0", "sr1"):
+            a, b = getattr(shipped.ratios[name], part), getattr(ratio, part)
+            assert a.offset == b.offset
+            np.testing.assert_allclose(np.array(a.peaks), np.array(b.peaks), rtol=1e-7, atol=1e-12)
+
+
 def test_gaussian_peak_area_and_width():
     z = np.linspace(-200, 200, 40001)
     y = gaussian_multipeak(z, 0.0, [(3.0, 10.0, 8.0)])

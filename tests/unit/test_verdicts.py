@@ -10,10 +10,11 @@ import numpy as np
 import pytest
 
 from crosswind_cli.assessment.safety import assess_safety, window_reference
+from crosswind_cli.case import Case
 from crosswind_cli.config.loading import ConfigError, load_case
 from crosswind_cli.config.models import Thresholds
 from crosswind_cli.simulation import simulate
-from crosswind_cli.sweep.studies import quantile_speeds, run_sweep
+from crosswind_cli.sweep.kinds import quantile_speeds
 from crosswind_cli.vehicle import layout as L
 from crosswind_cli.vehicle.kernel import integrate_vehicle
 from crosswind_cli.vehicle.model import tipping_angle
@@ -199,8 +200,7 @@ def small_critical():
             "sweep.resolution=5 km/h", "sweep.criteria=[overturning, axle_overturning]"]
     out = {}
     for n, jobs in ((1, 1), (4, 1), (4, 2)):
-        case, raw = load_case(GROUND, sets + [f"sweep.realisations={n}"])
-        out[(n, jobs)] = run_sweep(case, raw, "test", CONFIGS, jobs=jobs)
+        out[(n, jobs)] = Case.from_file(GROUND, sets + [f"sweep.realisations={n}"]).sweep(jobs=jobs)
     return out
 
 
@@ -234,8 +234,8 @@ def test_failed_and_lost_points_are_never_counted(monkeypatch):
     """A critical search skips points whose verdicts do not count: a numerical failure is
     neither a pass nor an accident (the table counts it), a vehicle lost before the window
     is searched as 'lost'."""
-    import crosswind_cli.sweep.studies as studies
-    from crosswind_cli.results.show import critical_table
+    import crosswind_cli.sweep.kinds as studies
+    from crosswind_cli.presentation.tables import critical_table
 
     real = studies.run_points
 
@@ -252,8 +252,7 @@ def test_failed_and_lost_points_are_never_counted(monkeypatch):
     monkeypatch.setattr(studies, "run_points", doctored)
     sets = ["sweep.outer.values=[30]", "sweep.vehicle_speed={start: 40 km/h, stop: 140 km/h, step: 20 km/h}",
             "sweep.resolution=5 km/h", "sweep.criteria=[overturning, axle_overturning]"]
-    case, raw = load_case(GROUND, sets)
-    c = run_sweep(case, raw, "test", CONFIGS, jobs=1).critical
+    c = Case.from_file(GROUND, sets).sweep(jobs=1).critical
     assert c["failed_points"][0] >= 1
     assert c["status_lost"][0] == "found" and c["accident_vehicle_speed_lost"][0] <= 120.0
     # the 30 m/s gust overturns the axles from about 25 km/h: found at the range start (40 km/h), and
@@ -266,7 +265,7 @@ def test_failed_and_lost_points_are_never_counted(monkeypatch):
 def test_an_uncounted_bisection_point_is_never_taken_for_a_failure(monkeypatch):
     """Every bisection midpoint fails numerically: each bracket stops at its coarse grid's
     first failure ('found_coarse'), which is a counted failure, never the failed point."""
-    import crosswind_cli.sweep.studies as studies
+    import crosswind_cli.sweep.kinds as studies
 
     real = studies.run_points
 
@@ -281,8 +280,7 @@ def test_an_uncounted_bisection_point_is_never_taken_for_a_failure(monkeypatch):
     monkeypatch.setattr(studies, "run_points", doctored)
     sets = ["sweep.outer.values=[25]", "sweep.vehicle_speed={start: 40 km/h, stop: 140 km/h, step: 20 km/h}",
             "sweep.resolution=1 km/h", "sweep.criteria=[overturning]", "sweep.realisations=1"]
-    case, raw = load_case(GROUND, sets)
-    out = run_sweep(case, raw, "test", CONFIGS, jobs=1)
+    out = Case.from_file(GROUND, sets).sweep(jobs=1)
     c = out.critical
     assert c["status_overturning"][0] == "found_coarse"
     v = c["accident_vehicle_speed_overturning"][0]
@@ -290,3 +288,20 @@ def test_an_uncounted_bisection_point_is_never_taken_for_a_failure(monkeypatch):
     assert abs(v / 20.0 - round(v / 20.0)) < 1e-9 and grid[round(v, 6)]["overturning"]  # a counted failure
     assert grid[round(v, 6)]["status"] == "ok"
     assert c["failed_points"][0] == 1  # the one midpoint tried, then the bracket stopped
+
+
+def test_load_transfer_ratio_of_an_airborne_axle_holds_magnitude_one():
+    """A group with no load on either wheel reads |LTR| = 1 with the sign of its last defined
+    value, and before any defined value with the sign of the first one (never the value of
+    uninitialised memory)."""
+    from crosswind_cli.assessment.safety import load_transfer_ratios
+
+    fz = np.array([[0.0, 0.0, 0.0, 0.0],  # everything airborne at the first sample
+                   [10.0, 5.0, 30.0, 15.0],
+                   [0.0, 0.0, 0.0, 0.0],
+                   [40.0, 20.0, 10.0, 5.0]])
+    ltr_f, ltr_r, ltr_v = load_transfer_ratios(fz)
+    np.testing.assert_allclose(ltr_f, [1.0, 0.5, 1.0, -0.6])
+    np.testing.assert_allclose(ltr_v, [1.0, 0.5, 1.0, -0.6])
+    _, _, none = load_transfer_ratios(np.zeros((3, 4)))
+    np.testing.assert_array_equal(none, [1.0, 1.0, 1.0])

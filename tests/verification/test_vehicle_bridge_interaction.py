@@ -17,6 +17,7 @@ import math
 import numpy as np
 import pytest
 
+from crosswind_cli.bridge.deck_surface import deck_surface
 from crosswind_cli.coupling.kernel import shape_values
 from crosswind_cli.coupling.sprung_mass import GRAVITY
 from crosswind_cli.coupling.verification import (
@@ -27,7 +28,6 @@ from crosswind_cli.coupling.verification import (
     sprung_mass_partitioned,
     vertical_modes,
 )
-from crosswind_cli.vehicle.kernel import deck_surface
 
 BEAM = Beam()
 L_BEAM, M_BAR = BEAM.length, BEAM.mass_per_length

@@ -1,26 +1,23 @@
 """The analyses behind the thesis reproduction studies of chapter 4.
 
-Each analysis takes the study's base case (and the raw mapping it came from), runs what
+Each analysis takes the study's base case (a :class:`~crosswind_cli.case.Case`), runs what
 it needs and returns a :class:`StudyResult` of comparisons with the thesis and checked
 findings. The reported values come from the study file's ``thesis:`` block.
 """
 
 from __future__ import annotations
 
-import copy
 import itertools
 import math
 
 import numpy as np
 
-from ...config.loading import set_dotted
-from ...config.models import CaseConfig
-from ...simulation import simulate
-from ...vehicle.simulate import RunResult
+from ...case import Case
+from ...config.units import kmh
+from ...simulation import RunResult
 from ..report import Comparison, Finding, StudyResult, fmt, markdown_table
 from .common import peak as _peak
 from .common import spearman as _spearman
-from .common import variant
 from .registry import analysis
 
 
@@ -53,8 +50,8 @@ def _window(r: RunResult, start: float, end: float) -> np.ndarray:
 
 
 @analysis("progressive_instability")
-def progressive_instability(case, raw, thesis, base_dir, jobs) -> StudyResult:
-    r = simulate(case)
+def progressive_instability(base: Case, thesis: dict, jobs: int | None) -> StudyResult:
+    r = base.simulate()
     h = r.history
     t = h["t"]
     g0, g1 = r.window
@@ -111,7 +108,7 @@ def progressive_instability(case, raw, thesis, base_dir, jobs) -> StudyResult:
     if variants:
         rows = [["as configured", *_instability_row(r)]]
         for v in variants:
-            rv = simulate(variant(raw, v["set"], base_dir, f"study sensitivity {v['label']!r}"))
+            rv = base.with_values(v["set"], f"study sensitivity {v['label']!r}").simulate()
             rows.append([v["label"], *_instability_row(rv)])
         res.tables.append((
             "Sensitivity: what moves the lift-off order and the yaw (investigation, not a calibration)",
@@ -152,14 +149,14 @@ def _ltr_one_span(r: RunResult, g0: float, g1: float) -> tuple[float, float]:
 
 
 @analysis("roughness_effects")
-def roughness_effects(case, raw, thesis, base_dir, jobs) -> StudyResult:
+def roughness_effects(base: Case, thesis: dict, jobs: int | None) -> StudyResult:
     where = "study"
-    plane = dict(raw.get("road") or {}, kind="plane")
+    plane = dict(base.raw.get("road") or {}, kind="plane")
     line = {k: v for k, v in plane.items() if k not in ("line_spacing", "width", "coherence_decay")}
     line["kind"] = "line"
-    line_b = simulate(variant(raw, {"road": dict(line, roughness_class="B")}, base_dir, where))
-    plane_b = simulate(variant(raw, {"road": dict(plane, roughness_class="B")}, base_dir, where))
-    plane_c = simulate(variant(raw, {"road": dict(plane, roughness_class="C")}, base_dir, where))
+    line_b = base.with_values({"road": dict(line, roughness_class="B")}, where).simulate()
+    plane_b = base.with_values({"road": dict(plane, roughness_class="B")}, where).simulate()
+    plane_c = base.with_values({"road": dict(plane, roughness_class="C")}, where).simulate()
     g0, g1 = line_b.window
     runs = {"Class B in line": line_b, "Class B in plane": plane_b, "Class C in plane": plane_c}
     rows = []
@@ -225,11 +222,10 @@ def roughness_effects(case, raw, thesis, base_dir, jobs) -> StudyResult:
 
 
 @analysis("accident_speed")
-def accident_speed(case, raw, thesis, base_dir, jobs) -> StudyResult:
-    from ...results.show import critical_table
-    from ...sweep.studies import run_sweep
+def accident_speed(base: Case, thesis: dict, jobs: int | None) -> StudyResult:
+    from ...presentation.tables import critical_table
 
-    outcome = run_sweep(case, raw, "study", base_dir, jobs=jobs)
+    outcome = base.sweep(jobs=jobs)
     c = outcome.critical
     gusts = c["outer_values"]
     res = StudyResult()
@@ -252,7 +248,7 @@ def accident_speed(case, raw, thesis, base_dir, jobs) -> StudyResult:
     caption = "Accident vehicle speed by criterion" + (
         f": the median of {n_real} road realisations and, in brackets, the 10-90 % band" if n_real > 1 else "")
     res.tables.append((caption, markdown_table(headers, rows)))
-    lo_speed = float(outcome.points[0].case.vehicle.speed) * 3.6
+    lo_speed = kmh(float(outcome.points[0].case.vehicle.speed))
 
     def speed(k, i):
         v = float(c[f"accident_vehicle_speed_{k}"][i])
@@ -284,7 +280,8 @@ def accident_speed(case, raw, thesis, base_dir, jobs) -> StudyResult:
 
 
 @analysis("natural_frequencies")
-def natural_frequencies(case, raw, thesis, base_dir, jobs) -> StudyResult:
+def natural_frequencies(base: Case, thesis: dict, jobs: int | None) -> StudyResult:
+    case = base.config
     from ...vehicle.linearise import natural_modes
 
     modes = natural_modes(case)
@@ -318,9 +315,11 @@ def natural_frequencies(case, raw, thesis, base_dir, jobs) -> StudyResult:
 # ---------------------------------------------------------------------------------------
 
 
-def lane_change_passes(case: CaseConfig, target: float, settle_band: float, settle_time: float, max_wheel_deg: float):
+def lane_change_passes(lane_change: Case, target: float, settle_band: float, settle_time: float,
+                       max_wheel_deg: float):
     """Simulate a lane change; pass when Y converges to the target and |steer wheel| <= limit."""
-    r = simulate(case)
+    case = lane_change.config
+    r = lane_change.simulate()
     h = r.history
     t = h["t"]
     y = h["body_Y"]
@@ -332,7 +331,8 @@ def lane_change_passes(case: CaseConfig, target: float, settle_band: float, sett
 
 
 @analysis("driver_calibration")
-def driver_calibration(case, raw, thesis, base_dir, jobs) -> StudyResult:
+def driver_calibration(base: Case, thesis: dict, jobs: int | None) -> StudyResult:
+    case = base.config
     spec = thesis.get("calibration", {})
     values = spec.get("values", [0.2, 0.4, 0.6, 0.8, 1.0])
     target = float(spec.get("lane_width", 3.75))
@@ -347,8 +347,8 @@ def driver_calibration(case, raw, thesis, base_dir, jobs) -> StudyResult:
         passing = []
         rows = []
         for l1, l2 in itertools.product(values, values):
-            c = variant(raw, {"driver.lambda1": l1, "driver.lambda2": l2, "driver.steering_ratio": ratio,
-                              "driver.target_lateral_position": target}, base_dir, "study")
+            c = base.with_values({"driver.lambda1": l1, "driver.lambda2": l2, "driver.steering_ratio": ratio,
+                                  "driver.target_lateral_position": target}, "study")
             ok, conv, wheel, over = lane_change_passes(c, target, band, settle, limit)
             if ok:
                 passing.append((l1, l2))
@@ -384,11 +384,9 @@ def category_span(category: str) -> tuple[int, int]:
 
 
 @analysis("comfort_speed")
-def comfort_speed(case, raw, thesis, base_dir, jobs) -> StudyResult:
-    from ...sweep.studies import run_sweep
-
-    outcome = run_sweep(case, raw, "study", base_dir, jobs=jobs)
-    all_speeds = np.array([pt.case.vehicle.speed * 3.6 for pt in outcome.points])
+def comfort_speed(base: Case, thesis: dict, jobs: int | None) -> StudyResult:
+    outcome = base.sweep(jobs=jobs)
+    all_speeds = np.array([kmh(pt.case.vehicle.speed) for pt in outcome.points])
     status = [m.get("status", "ok") for m in outcome.metrics]
     lat = np.array([m["max_lane_offset"] for m in outcome.metrics])
     accidents = [", ".join(c for c in ("overturning", "course_deviation", "rotation") if m[c]) or "none"
@@ -459,8 +457,8 @@ def _smooth(a, width):
 
 
 @analysis("comfort_spectra")
-def comfort_spectra(case, raw, thesis, base_dir, jobs) -> StudyResult:
-    r = simulate(case)
+def comfort_spectra(base: Case, thesis: dict, jobs: int | None) -> StudyResult:
+    r = base.simulate()
     c = r.comfort
     f = c.spectrum_f
     df = f[1] - f[0]
@@ -493,8 +491,8 @@ def comfort_spectra(case, raw, thesis, base_dir, jobs) -> StudyResult:
     ]
     compare_plane = thesis.get("compare_plane_road", False)
     if compare_plane:
-        plane = dict(raw.get("road") or {}, kind="plane")
-        rp = simulate(variant(raw, {"road": plane}, base_dir, "study"))
+        plane = dict(base.raw.get("road") or {}, kind="plane")
+        rp = base.with_values({"road": plane}, "study").simulate()
         cp = rp.comfort
         band = (f >= 2.0) & (f <= 3.2)
         lat_line = float(np.sqrt(np.mean(c.spectrum_ay[band] ** 2)))
@@ -542,9 +540,8 @@ def _first_modes(bridge_cfg, n_modes):
 
 
 @analysis("bridge_modes")
-def bridge_modes_study(case, raw, thesis, base_dir, jobs) -> StudyResult:
-    from ...config.bridge import BridgeConfig
-
+def bridge_modes_study(base: Case, thesis: dict, jobs: int | None) -> StudyResult:
+    case = base.config
     n = int(thesis.get("n_modes", 40))
     m, first = _first_modes(case.bridge, n)
     res = StudyResult()
@@ -557,10 +554,9 @@ def bridge_modes_study(case, raw, thesis, base_dir, jobs) -> StudyResult:
     if variants:
         srows = [["as configured", first["lateral"][0], first["vertical"][0], first["torsion"][0]]]
         for v in variants:
-            data = copy.deepcopy(raw.get("bridge") or {})
-            for path, value in v["set"].items():
-                set_dotted(data, path, value)
-            _, fv = _first_modes(BridgeConfig.model_validate(data), n)
+            changed = base.with_values({f"bridge.{path}": value for path, value in v["set"].items()},
+                                       f"study sensitivity {v['label']!r}")
+            _, fv = _first_modes(changed.config.bridge, n)
             srows.append([v["label"], fv["lateral"][0], fv["vertical"][0], fv["torsion"][0]])
         res.tables.append(("Sensitivity of the first frequencies to values the thesis does not give", markdown_table(
                                ["variant", "lateral [Hz]", "vertical [Hz]", "torsion [Hz]"], srows)))
@@ -580,7 +576,8 @@ def bridge_modes_study(case, raw, thesis, base_dir, jobs) -> StudyResult:
 
 
 @analysis("bridge_modal_convergence")
-def bridge_modal_convergence(case, raw, thesis, base_dir, jobs) -> StudyResult:
+def bridge_modal_convergence(base: Case, thesis: dict, jobs: int | None) -> StudyResult:
+    case = base.config
     import scipy.sparse
 
     from ...bridge import newmark, rayleigh_coefficients

@@ -11,15 +11,13 @@ import tempfile
 
 import numpy as np
 
+from ...case import Case
 from ...comfort import amplitude_spectrum
-from ...config.loading import validate_case
-from ...coupling.crossing import simulate_crossing
-from ...simulation import simulate
-from ...vehicle.simulate import RunResult
+from ...config.units import from_kmh, kmh
+from ...simulation import RunResult
 from ..report import Comparison, Finding, StudyResult, fmt, markdown_table
 from .common import peak as _peak
 from .common import spearman as _spearman
-from .common import variant
 from .registry import analysis
 
 
@@ -56,11 +54,11 @@ def _first_frequency(r: RunResult, kind: str) -> float:
 
 
 @analysis("crossing_responses")
-def crossing_responses(case, raw, thesis, base_dir, jobs) -> StudyResult:
-    r = simulate(case, base_dir=base_dir)
-    alone = simulate_crossing(case, case.seed, base_dir, vehicle_acts_on_deck=False)
-    pure = simulate(variant(raw, {"bridge.crossing.deck_influence": False}, base_dir, "study (pure deck)"),
-                    base_dir=base_dir)
+def crossing_responses(base: Case, thesis: dict, jobs: int | None) -> StudyResult:
+    case = base.config
+    r = base.simulate()
+    alone = base.simulate(vehicle_acts_on_deck=False)
+    pure = base.with_values({"bridge.crossing.deck_influence": False}, "study (pure deck)").simulate()
     x0 = case.bridge.crossing.approach_length
     length = _deck_length(r)
     times = deck_times(r, x0, length)
@@ -158,12 +156,12 @@ def _label(vehicle: str, influence: bool) -> str:
 
 
 @analysis("coefficient_combinations")
-def coefficient_combinations(case, raw, thesis, base_dir, jobs) -> StudyResult:
+def coefficient_combinations(base: Case, thesis: dict, jobs: int | None) -> StudyResult:
     runs = {}
     for veh, infl in COMBINATIONS:
-        cfg = variant(raw, {"bridge.crossing.vehicle_coefficients": veh, "bridge.crossing.deck_influence": infl},
-                      base_dir, f"study ({_label(veh, infl)})")
-        runs[(veh, infl)] = simulate(cfg, base_dir=base_dir)
+        runs[(veh, infl)] = base.with_values(
+            {"bridge.crossing.vehicle_coefficients": veh, "bridge.crossing.deck_influence": infl},
+            f"study ({_label(veh, infl)})").simulate()
     res = StudyResult()
     rows = []
     for key, r in runs.items():
@@ -227,14 +225,11 @@ def coefficient_combinations(case, raw, thesis, base_dir, jobs) -> StudyResult:
 
 
 @analysis("comfort_bridge_ground")
-def comfort_bridge_ground(case, raw, thesis, base_dir, jobs) -> StudyResult:
-    from ...sweep.studies import run_sweep
-
-    bridge = run_sweep(case, raw, "study (bridge)", base_dir, jobs=jobs)
-    ground_raw = dict(raw, bridge=None)
-    ground_case = validate_case(ground_raw, "study (ground)", base_dir)
-    ground = run_sweep(ground_case, ground_raw, "study (ground)", base_dir, jobs=jobs)
-    speeds = np.array([pt.case.vehicle.speed * 3.6 for pt in bridge.points])
+def comfort_bridge_ground(base: Case, thesis: dict, jobs: int | None) -> StudyResult:
+    bridge = base.sweep(jobs=jobs)
+    on_ground = base.with_values({"bridge": None}, "study (ground)", keep_sweep=True)
+    ground = on_ground.sweep(jobs=jobs)
+    speeds = np.array([kmh(pt.case.vehicle.speed) for pt in bridge.points])
     get = {name: (np.array([m[name] for m in bridge.metrics]), np.array([m[name] for m in ground.metrics]))
            for name in ("a_wy", "a_wz", "a_v", "max_lane_offset")}
     status = ([m.get("status", "ok") for m in bridge.metrics], [m.get("status", "ok") for m in ground.metrics])
@@ -269,9 +264,9 @@ def comfort_bridge_ground(case, raw, thesis, base_dir, jobs) -> StudyResult:
                                 f"a_v differs by {fmt(100 * float(np.min(diff)), 3)} to {fmt(100 * float(np.max(diff)), 3)} % "
                                 f"(slight: at most {fmt(100 * slight, 3)} %)"))
     # the lateral seat spectrum's low-frequency bulge at the bridge's lateral frequency (6.8.2)
-    spec_speed = float(thesis.get("spectrum_speed_kmh", 60.0)) / 3.6
-    rb = simulate(variant(raw, {"vehicle.speed": spec_speed}, base_dir, "study (spectrum, bridge)"), base_dir=base_dir)
-    rg = simulate(variant(ground_raw, {"vehicle.speed": spec_speed}, base_dir, "study (spectrum, ground)"))
+    spec_speed = from_kmh(float(thesis.get("spectrum_speed_kmh", 60.0)))
+    rb = base.with_values({"vehicle.speed": spec_speed}, "study (spectrum, bridge)").simulate()
+    rg = on_ground.with_values({"vehicle.speed": spec_speed}, "study (spectrum, ground)").simulate()
     f_lat = _first_frequency(rb, "lateral")
     def band_amplitude(c):
         band = (c.spectrum_f >= 0.7 * f_lat) & (c.spectrum_f <= 1.3 * f_lat)
@@ -280,7 +275,7 @@ def comfort_bridge_ground(case, raw, thesis, base_dir, jobs) -> StudyResult:
     amp_b, amp_g = band_amplitude(rb.comfort), band_amplitude(rg.comfort)
     res.findings.append(Finding("the lateral seat spectrum has a small bulge at the bridge's first lateral frequency",
                                 amp_b > amp_g,
-                                f"r.m.s. amplitude within 30 % of {fmt(f_lat)} Hz at {fmt(spec_speed * 3.6)} km/h: "
+                                f"r.m.s. amplitude within 30 % of {fmt(f_lat)} Hz at {fmt(kmh(spec_speed))} km/h: "
                                 f"{fmt(amp_b)} on the bridge, {fmt(amp_g)} m/s^2 on the ground"))
     res.summary = {"speeds_kmh": speeds.tolist(), "bridge": {n: get[n][0].tolist() for n in ("a_wy", "a_wz", "a_v")},
                    "ground": {n: get[n][1].tolist() for n in ("a_wy", "a_wz", "a_v")},
@@ -294,7 +289,7 @@ def comfort_bridge_ground(case, raw, thesis, base_dir, jobs) -> StudyResult:
 
 
 @analysis("vbi_verification")
-def vbi_verification(case, raw, thesis, base_dir, jobs) -> StudyResult:
+def vbi_verification(base: Case, thesis: dict, jobs: int | None) -> StudyResult:
     from ...constants import GRAVITY
     from ...coupling.verification import (
         Beam,
@@ -309,7 +304,7 @@ def vbi_verification(case, raw, thesis, base_dir, jobs) -> StudyResult:
                                                      ("inertia", 2.9), ("mass_per_length", 2303.0))))
     mass = float(spec.get("mass", 5750.0))
     k = float(spec.get("stiffness", 1595e3))
-    speed = float(spec.get("speed_kmh", 100.0)) / 3.6
+    speed = from_kmh(float(spec.get("speed_kmh", 100.0)))
     dt = float(spec.get("time_step", 2e-4))
     n_modes = int(spec.get("modes", 3))
     tol = float(thesis.get("tolerance", 1e-3))

@@ -10,11 +10,10 @@ import math
 
 import numpy as np
 
-from ...config.loading import validate_case
-from ...simulation import simulate
-from ...vehicle.simulate import RunResult
+from ...case import Case
+from ...config.units import kmh
+from ...simulation import RunResult
 from ..report import Comparison, Finding, StudyResult, fmt, markdown_table
-from .common import variant
 from .registry import analysis
 
 
@@ -47,12 +46,12 @@ WINDOW_HEADERS = ["tower", "cg in the window [s]", "max |roll| [deg]", "max |LTR
 
 
 @analysis("tower_passage")
-def tower_passage(case, raw, thesis, base_dir, jobs) -> StudyResult:
-    r = simulate(case, base_dir=base_dir)
-    fixed = simulate(variant(raw, {"towers.varying_coefficients": False}, base_dir, "study (no shielding)"),
-                     base_dir=base_dir)
-    ground_raw = dict(raw, bridge=None, towers=dict(raw["towers"], positions=case.tower_positions()))
-    ground = simulate(validate_case(ground_raw, "study (ground with towers)", base_dir))
+def tower_passage(base: Case, thesis: dict, jobs: int | None) -> StudyResult:
+    case = base.config
+    r = base.simulate()
+    fixed = base.with_values({"towers.varying_coefficients": False}, "study (no shielding)").simulate()
+    ground = base.with_values({"bridge": None, "towers": dict(base.raw["towers"], positions=case.tower_positions())},
+                              "study (ground with towers)").simulate()
     res = StudyResult()
     rows = window_table(r, case)
     res.tables.append(("Passing the towers on the bridge (RVBW), within 3 tower widths of each", markdown_table(
@@ -106,9 +105,9 @@ def tower_passage(case, raw, thesis, base_dir, jobs) -> StudyResult:
                 "left one)"),
     ]
     # 8.6.2: neglecting the tower's coefficients, in the turbulent wind and in a steady one
-    steady = simulate(variant(raw, {"wind.turbulence": None}, base_dir, "study (steady wind)"), base_dir=base_dir)
-    steady_fixed = simulate(variant(raw, {"wind.turbulence": None, "towers.varying_coefficients": False}, base_dir,
-                                    "study (steady wind, no shielding)"), base_dir=base_dir)
+    steady = base.with_values({"wind.turbulence": None}, "study (steady wind)").simulate()
+    steady_fixed = base.with_values({"wind.turbulence": None, "towers.varying_coefficients": False},
+                                    "study (steady wind, no shielding)").simulate()
     res.tables.append(("The same crossing under a steady 15 m/s crosswind (no turbulence), within each window",
                        markdown_table(WINDOW_HEADERS, window_table(steady, case))))
     rows2 = []
@@ -181,11 +180,9 @@ def _at_or_below(statement: str, winds, tower: np.ndarray, ground: np.ndarray) -
 
 
 @analysis("tower_accident_speed")
-def tower_accident_speed(case, raw, thesis, base_dir, jobs) -> StudyResult:
-    from ...results.show import critical_table
-    from ...sweep.studies import run_sweep
-
-    outcome = run_sweep(case, raw, "study", base_dir, jobs=jobs)
+def tower_accident_speed(base: Case, thesis: dict, jobs: int | None) -> StudyResult:
+    from ...presentation.tables import critical_table
+    outcome = base.sweep(jobs=jobs)
     tower = outcome.critical
     comps = dict(outcome.extra["comparisons"])
     no_tower = comps["critical_no_tower"].critical
@@ -258,11 +255,9 @@ def tower_accident_speed(case, raw, thesis, base_dir, jobs) -> StudyResult:
 
 
 @analysis("fragility")
-def fragility_study(case, raw, thesis, base_dir, jobs) -> StudyResult:
-    from ...results.show import fragility_table
-    from ...sweep.studies import run_sweep
-
-    outcome = run_sweep(case, raw, "study", base_dir, jobs=jobs)
+def fragility_study(base: Case, thesis: dict, jobs: int | None) -> StudyResult:
+    from ...presentation.tables import fragility_table
+    outcome = base.sweep(jobs=jobs)
     frag = outcome.fragility
     res = StudyResult()
     res.tables.append(("Lognormal fragility per vehicle speed and criterion (the table a traffic manager can act on)",
@@ -272,7 +267,7 @@ def fragility_study(case, raw, thesis, base_dir, jobs) -> StudyResult:
         d = frag[c]
         rows = []
         for a, v in enumerate(frag["vehicle_speeds"]):
-            rows.append([v * 3.6] + [f"{p:.2f} ({lo:.2f}-{hi:.2f})" for p, lo, hi in
+            rows.append([kmh(v)] + [f"{p:.2f} ({lo:.2f}-{hi:.2f})" for p, lo, hi in
                                      zip(d["probability"][a], d["ci_low"][a], d["ci_high"][a], strict=True)])
         what = ("all realisations" if c == "lost" else "the realisations that reach the tower's window in their lane")
         res.tables.append((f"Probability of {c.replace('_', ' ')} ({100 * frag['confidence']:.0f} % Clopper-Pearson "
@@ -287,7 +282,7 @@ def fragility_study(case, raw, thesis, base_dir, jobs) -> StudyResult:
         med = cd["median"]
         res.findings.append(Finding("the faster the lorry, the lower the wind at which it deviates (median)",
                                     bool(np.all(np.diff(med) < 0)),
-                                    "medians " + ", ".join(f"{fmt(float(m))} m/s at {fmt(v * 3.6)} km/h"
+                                    "medians " + ", ".join(f"{fmt(float(m))} m/s at {fmt(kmh(v))} km/h"
                                                            for m, v in zip(med, frag["vehicle_speeds"], strict=True))))
     if cd is not None and ot is not None:
         earlier = [(not math.isfinite(o)) or c_ < o for c_, o in zip(cd["median"], ot["median"], strict=True)]

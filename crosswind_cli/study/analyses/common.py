@@ -2,24 +2,9 @@
 
 from __future__ import annotations
 
-import copy
 import math
-from pathlib import Path
-from typing import Any
 
 import numpy as np
-
-from ...config.loading import set_dotted, validate_case
-from ...config.models import CaseConfig
-
-
-def variant(raw: dict[str, Any], overrides: dict[str, Any], base_dir: Path, where: str) -> CaseConfig:
-    """The base config with dotted-path overrides applied."""
-    data = copy.deepcopy(raw)
-    data.pop("sweep", None)
-    for path, value in overrides.items():
-        set_dotted(data, path, value)
-    return validate_case(data, where, base_dir)
 
 
 def spearman(x, y) -> float:

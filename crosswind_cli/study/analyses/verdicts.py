@@ -6,27 +6,18 @@ crosswind against the trim driver's.
 
 from __future__ import annotations
 
-import copy
 import math
-from pathlib import Path
 from typing import Any
 
 import numpy as np
 
-from ...config.loading import set_dotted, validate_case
-from ...simulation import simulate
+from ...case import Case
 from ..report import Finding, StudyResult, fmt, markdown_table
 from .registry import analysis
 
 
-def _critical(raw: dict[str, Any], overrides: dict[str, Any], base_dir: Path, jobs):
-    from ...sweep.studies import run_sweep
-
-    data = copy.deepcopy(raw)
-    for path, value in overrides.items():
-        set_dotted(data, path, value)
-    case = validate_case(data, "study", base_dir)
-    return run_sweep(case, data, "study", base_dir, jobs=jobs)
+def _critical(base: Case, overrides: dict[str, Any], jobs):
+    return base.with_values(overrides, "study", keep_sweep=True).sweep(jobs=jobs)
 
 
 def _speeds(c: dict[str, Any], crit: str) -> np.ndarray:
@@ -42,16 +33,17 @@ def _max_shift(a: np.ndarray, b: np.ndarray) -> tuple[float, int]:
 
 
 @analysis("critical_realisations")
-def critical_realisations(case, raw, thesis, base_dir, jobs) -> StudyResult:
+def critical_realisations(base: Case, thesis: dict, jobs: int | None) -> StudyResult:
     """Median accident speeds of the config's critical sweep for two seeds (each with the
     config's realisations), against a single realisation for the same two seeds."""
+    case = base.config
     seeds = [int(s) for s in thesis["seeds"]]
     n_real = case.sweep.realisations
     crits = list(case.sweep.criteria)
     runs = {}
     for n in (1, n_real):
         for s in seeds:
-            runs[(n, s)] = _critical(raw, {"seed": s, "sweep.realisations": n}, base_dir, jobs).critical
+            runs[(n, s)] = _critical(base, {"seed": s, "sweep.realisations": n}, jobs).critical
     res = StudyResult()
     outer = runs[(n_real, seeds[0])]["outer_values"]
     rows = []
@@ -88,13 +80,14 @@ def critical_realisations(case, raw, thesis, base_dir, jobs) -> StudyResult:
 
 
 @analysis("time_step_convergence")
-def time_step_convergence(case, raw, thesis, base_dir, jobs) -> StudyResult:
+def time_step_convergence(base: Case, thesis: dict, jobs: int | None) -> StudyResult:
     """The critical table at the reference time step and at the coarser ones (one
     realisation each), and single runs' metrics against the reference."""
+    case = base.config
     steps = [float(x) for x in thesis["time_steps"]]
     ref = steps[0]
     crits = list(case.sweep.criteria)
-    tables = {dt: _critical(raw, {"simulation.time_step": dt, "sweep.realisations": 1}, base_dir, jobs).critical
+    tables = {dt: _critical(base, {"simulation.time_step": dt, "sweep.realisations": 1}, jobs).critical
               for dt in steps}
     res = StudyResult()
     rows = []
@@ -113,12 +106,8 @@ def time_step_convergence(case, raw, thesis, base_dir, jobs) -> StudyResult:
     for o in case.sweep.outer.values:
         runs = {}
         for dt in steps:
-            data = copy.deepcopy(raw)
-            data.pop("sweep", None)
-            set_dotted(data, case.sweep.outer.path, o)
-            set_dotted(data, "vehicle.speed", "80 km/h")
-            set_dotted(data, "simulation.time_step", dt)
-            runs[dt] = simulate(validate_case(data, "study", base_dir)).metrics
+            runs[dt] = base.with_values({case.sweep.outer.path: o, "vehicle.speed": "80 km/h",
+                                         "simulation.time_step": dt}, "study").simulate().metrics
         for dt in steps[1:]:
             d_ltr = abs(runs[dt].max_abs_ltr_v - runs[ref].max_abs_ltr_v)
             d_lat = abs(runs[dt].max_lateral - runs[ref].max_lateral)
@@ -141,13 +130,9 @@ def time_step_convergence(case, raw, thesis, base_dir, jobs) -> StudyResult:
     return res
 
 
-def _steady_offset(raw, base_dir, speed_kmh: float, wind: float, gain: float) -> dict[str, float | str]:
-    data = copy.deepcopy(raw)
-    data.pop("sweep", None)
-    set_dotted(data, "vehicle.speed", f"{speed_kmh:g} km/h")
-    set_dotted(data, "wind.mean_speed", wind)
-    set_dotted(data, "driver.trim_gain", gain)
-    r = simulate(validate_case(data, "study", base_dir))
+def _steady_offset(base: Case, speed_kmh: float, wind: float, gain: float) -> dict[str, float | str]:
+    r = base.with_values({"vehicle.speed": f"{speed_kmh:g} km/h", "wind.mean_speed": wind,
+                          "driver.trim_gain": gain}, "study").simulate()
     t = r.history["t"]
     lat = r.history["lateral_displacement"]
     tail = lat[t >= t[-1] - 5.0]
@@ -157,7 +142,7 @@ def _steady_offset(raw, base_dir, speed_kmh: float, wind: float, gain: float) ->
 
 
 @analysis("driver_lane_offset")
-def driver_lane_offset(case, raw, thesis, base_dir, jobs) -> StudyResult:
+def driver_lane_offset(base: Case, thesis: dict, jobs: int | None) -> StudyResult:
     """The lane offset the thesis's driver (4.52) holds in a steady crosswind, against the
     trim driver's, at the study's vehicle and wind speeds; the wind at which each loses the
     lorry (leaves its lane)."""
@@ -174,7 +159,7 @@ def driver_lane_offset(case, raw, thesis, base_dir, jobs) -> StudyResult:
             cells = []
             lost_wind = math.nan
             for w in winds:
-                out = _steady_offset(raw, base_dir, v, w, gain)
+                out = _steady_offset(base, v, w, gain)
                 summary[f"v{v:g}_g{gain:g}_u{w:g}"] = out
                 if out["status"] != "ok" and math.isnan(lost_wind):
                     lost_wind = w

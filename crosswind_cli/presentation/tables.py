@@ -1,20 +1,21 @@
-"""Presenting results: the sweep summary table, and `cw show` for people and programs."""
+"""Tables for people: the accident vehicle speeds of a critical sweep, a sweep's points, the
+fragility table, and the plain text table they are printed with. They read a sweep's outcome
+or a results file's groups; compute code never imports this module (docs/architecture.md).
+Speeds are shown in km/h through :func:`crosswind_cli.config.units.kmh`."""
 
 from __future__ import annotations
 
-import json
 import math
-from pathlib import Path
 from typing import Any
 
-import h5py
 import numpy as np
 
-from ..config.loading import ConfigError
-from .hdf5 import read_results
+from ..config.units import from_kmh, kmh
+from ..constants import CRITERIA
+from ..values import as_text
 
 
-def _fmt(v: Any) -> str:
+def format_value(v: Any) -> str:
     if isinstance(v, bool | np.bool_):
         return "yes" if v else "no"
     if isinstance(v, float | np.floating):
@@ -26,7 +27,7 @@ def _fmt(v: Any) -> str:
 
 def format_table(headers: list[str], rows: list[list[Any]]) -> str:
     """A plain aligned text table."""
-    cells = [[_fmt(c) for c in r] for r in rows]
+    cells = [[format_value(c) for c in r] for r in rows]
     widths = [max([len(h)] + [len(r[i]) for r in cells]) for i, h in enumerate(headers)]
     line = "  ".join(h.rjust(w) for h, w in zip(headers, widths, strict=True))
     out = [line, "  ".join("-" * w for w in widths)]
@@ -126,8 +127,8 @@ def sweep_table(outcome) -> str:
         headers += ["a_wy [m/s^2]", "a_wz [m/s^2]", "a_v [m/s^2]", "comfort"]
     rows = []
     for pt, m in zip(outcome.points, outcome.metrics, strict=True):
-        vals = [v * 3.6 if path == "vehicle.speed" else v for path, v in pt.values]
-        acc = [c for c in ("overturning", "axle_overturning", "wheel_unloading", "course_deviation", "rotation") if m[c]]
+        vals = [kmh(v) if path == "vehicle.speed" else v for path, v in pt.values]
+        acc = [c for c in CRITERIA if m[c]]
         verdict = ",".join(acc) or "none"
         if m.get("status", "ok") not in ("ok",):
             verdict = f"{m['status']}" + (f": {verdict}" if acc else "")
@@ -137,86 +138,6 @@ def sweep_table(outcome) -> str:
         rows.append(row)
     headers = [("vehicle.speed [km/h]" if h == "vehicle.speed" else h) for h in headers]
     return format_table(headers, rows)
-
-
-def load_for_show(path: Path | str) -> dict[str, Any]:
-    path = Path(path)
-    if not path.exists():
-        raise ConfigError(f"{path}: file not found")
-    try:
-        if not h5py.is_hdf5(path):
-            raise ConfigError(f"{path}: not an HDF5 file")
-        data = read_results(path)
-    except OSError as exc:
-        raise ConfigError(f"{path}: cannot read: {exc}") from None
-    if "cw_version" not in data["attrs"]:
-        raise ConfigError(f"{path}: not a cw results file (no cw_version attribute)")
-    data["path"] = str(path)
-    return data
-
-
-def _jsonable(v: Any) -> Any:
-    if isinstance(v, np.ndarray):
-        return [_jsonable(x) for x in v.tolist()]
-    if isinstance(v, list):
-        return [_jsonable(x) for x in v]
-    if isinstance(v, float) and math.isnan(v):
-        return None
-    if isinstance(v, np.generic):
-        return _jsonable(v.item())
-    return v
-
-
-def show_json(data: dict[str, Any]) -> str:
-    """All attributes and datasets (NaN as null)."""
-    doc = {
-        "path": data["path"],
-        "attrs": data["attrs"],
-        "groups": {
-            g: {
-                "attrs": _jsonable(content["attrs"]),
-                "datasets": {
-                    name: {"units": ds["units"], "shape": list(np.shape(ds["data"])), "data": _jsonable(ds["data"])}
-                    for name, ds in content["datasets"].items()
-                },
-            }
-            for g, content in data["groups"].items()
-        },
-    }
-    return json.dumps(doc, indent=1, allow_nan=False) + "\n"
-
-
-def show_text(data: dict[str, Any], max_rows: int = 40) -> str:
-    a = data["attrs"]
-    lines = [
-        f"{data['path']}: cw {a.get('kind', '?')} file",
-        f"  cw_version {a.get('cw_version')}, created {a.get('created')}",
-        f"  config_sha256 {a.get('config_sha256')}",
-    ]
-    groups = data["groups"]
-    for gname, content in groups.items():
-        ds = content["datasets"]
-        lines.append("")
-        lines.append(f"/{gname}: " + ", ".join(f"{n} [{d['units']}] {tuple(np.shape(d['data']))}" for n, d in ds.items()))
-    if "critical" in groups:
-        c = groups["critical"]
-        cd = {k: v["data"] for k, v in c["datasets"].items()}
-        lines += ["", critical_table(critical_from_group(c["attrs"], cd))]
-    if "points" in groups:
-        pts = groups["points"]["datasets"]
-        hidden = {"point_id", "seed", "max_abs_ltr_f", "max_abs_ltr_r", "min_wheel_fz"}
-        cols = [n for n in pts if n not in hidden and not n.startswith("time_")]
-        n = len(next(iter(pts.values()))["data"]) if pts else 0
-        rows = [[pts[c]["data"][i] for c in cols] for i in range(min(n, max_rows))]
-        shown = f", first {max_rows} shown" if n > max_rows else ""
-        lines += ["", f"/points ({n} rows{shown})"]
-        lines.append(format_table([f"{c} [{pts[c]['units']}]" if pts[c]["units"] not in ("1", "") else c for c in cols], rows))
-    if "assessment" in groups:
-        asm = groups["assessment"]
-        lines += ["", f"/assessment (window {asm['attrs'].get('window_start')}-{asm['attrs'].get('window_end')} s)"]
-        for k, d in asm["datasets"].items():
-            lines.append(f"  {k} = {_fmt(np.asarray(d['data']).item())} {d['units'] if d['units'] != '1' else ''}".rstrip())
-    return "\n".join(lines)
 
 
 def critical_from_group(attrs: dict[str, Any], cd: dict[str, Any]) -> dict[str, Any]:
@@ -237,7 +158,7 @@ def critical_from_group(attrs: dict[str, Any], cd: dict[str, Any]) -> dict[str, 
                     f"accident_vehicle_speed_{k}_realisations"):
             if key in cd:
                 table[key] = cd[key]
-        table[f"status_{k}"] = [x.decode() if isinstance(x, bytes) else str(x) for x in cd[f"status_{k}"]]
+        table[f"status_{k}"] = [as_text(x) for x in cd[f"status_{k}"]]
     return table
 
 
@@ -252,16 +173,16 @@ def fragility_table(frag: dict[str, Any]) -> str:
         for c in frag["criteria"]:
             f = frag[c]
             if f["status"][a] != "fitted":
-                rows.append([v * 3.6, c, f["status"][a].replace("_", " "), "-"] + ["-"] * len(levels))
+                rows.append([kmh(v), c, f["status"][a].replace("_", " "), "-"] + ["-"] * len(levels))
                 continue
-            rows.append([v * 3.6, c, f["median"][a], f["beta"][a]] + [f["wind_at"][lev][a] for lev in levels])
+            rows.append([kmh(v), c, f["median"][a], f["beta"][a]] + [f["wind_at"][lev][a] for lev in levels])
     note = (f"lognormal fragility from {frag['realisations']} turbulent realisations per point, "
             f"{frag['wind_path']} {', '.join(f'{w:g}' for w in frag['winds'])}")
     text = note + "\n" + format_table(headers, rows)
     lost = np.asarray(frag.get("n_lost", 0))
     failed = np.asarray(frag.get("n_failed", 0))
     if lost.sum() or failed.sum():
-        per = "; ".join(f"{v * 3.6:g} km/h: " + ", ".join(f"{int(n)} at {w:g}" for n, w in zip(lost[a], frag["winds"],
+        per = "; ".join(f"{kmh(v):g} km/h: " + ", ".join(f"{int(n)} at {w:g}" for n, w in zip(lost[a], frag["winds"],
                                                                                              strict=True) if n)
                         for a, v in enumerate(frag["vehicle_speeds"]) if lost[a].sum())
         text += (f"\nnot counted in the accidents: {int(lost.sum())} realisations lost before the window (left the "
@@ -269,3 +190,28 @@ def fragility_table(frag: dict[str, Any]) -> str:
                  "failures; the accident probabilities are those given that the vehicle reaches the window in its "
                  "lane, 'lost' is the probability that it does not")
     return text
+
+
+def fragility_from_group(groups: dict[str, Any]) -> dict[str, Any]:
+    """The table dict of :func:`fragility_table` from a file's ``/fragility`` group and its
+    per-criterion subgroups (as :func:`crosswind_cli.results.read_results` gives them)."""
+    g = groups["fragility"]
+    attrs, ds = g["attrs"], {k: v["data"] for k, v in g["datasets"].items()}
+    levels = [float(x) for x in np.atleast_1d(attrs["probability_levels"])]
+    frag: dict[str, Any] = {"wind_path": attrs["wind_path"], "realisations": int(attrs["realisations"]),
+                            "levels": levels, "criteria": list(attrs["criteria"]),
+                            "vehicle_speeds": from_kmh(np.asarray(ds["vehicle_speed_kmh"], dtype=float)),
+                            "winds": [float(w) for w in ds["wind"]]}
+    for key in ("n_lost", "n_failed", "n_valid"):
+        if key in ds:
+            frag[key] = np.asarray(ds[key])
+    for c in frag["criteria"]:
+        cd = {k: v["data"] for k, v in groups[f"fragility/{c}"]["datasets"].items()}
+        frag[c] = {"status": [as_text(s) for s in cd["status"]], "median": np.asarray(cd["median"]),
+                   "beta": np.asarray(cd["beta"]),
+                   "wind_at": {lev: np.asarray(cd[f"wind_at_p{lev:g}"]) for lev in levels}}
+    return frag
+
+
+__all__ = ["critical_from_group", "critical_table", "format_table", "format_value", "fragility_from_group", "fragility_table",
+           "sweep_table"]

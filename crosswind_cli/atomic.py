@@ -15,7 +15,7 @@ import tempfile
 from collections.abc import Iterator
 from pathlib import Path
 
-from ..config.loading import OutputError
+from .errors import OutputError
 
 
 def output_error(path: Path | str, exc: OSError) -> OutputError:

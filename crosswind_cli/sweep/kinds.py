@@ -1,6 +1,6 @@
 """The sweep kinds: ``grid`` (every combination of swept values), ``critical`` (the
 accident vehicle speed of each criterion for each value of an outer parameter, thesis
-4.7.2 and Figure 4.30) and ``fragility`` (Monte Carlo accident probabilities,
+4.7.2 and Figure 4.30) and ``fragility`` (Monte Carlo accident probabilities, thesis 9.2,
 :mod:`.fragility`). Each can run as one of N shards (HPC array jobs, ``cw merge``).
 
 The accident vehicle speed of a criterion is the lowest vehicle speed in the range at
@@ -17,14 +17,16 @@ import itertools
 import math
 from collections.abc import Callable
 from dataclasses import dataclass, field
-from pathlib import Path
 from typing import Any
 
 import numpy as np
 
 from ..assessment.safety import ASSESSED_STATUSES
-from ..config.loading import ConfigError
+from ..config.case import CaseSpec
+from ..config.loading import set_dotted
 from ..config.models import CaseConfig, CriticalSweep, GridSweep
+from ..config.units import kmh
+from ..errors import ConfigError
 from ..seeds import point_seed
 from .execution import run_points
 from .points import (
@@ -41,7 +43,32 @@ from .points import (
 
 @dataclass
 class SweepOutcome:
-    """Points and their metrics, plus the critical table for a ``critical`` sweep."""
+    """Points and their metrics, plus the critical table for a ``critical`` sweep.
+
+    Attributes
+    ----------
+    kind : {"grid", "critical", "fragility"}
+        The sweep kind.
+    swept_paths : list of str
+        Dotted paths of the swept values (plus "realisation" where realisations are swept).
+    points : list of Point
+        Every point run (a critical sweep: the coarse grid, then the bisection points).
+    metrics : list of dict
+        Each point's metrics, in the order of ``points`` (units as ``METRIC_UNITS``).
+    stages : list of str
+        Per point: "grid", "bisection" or "realisation".
+    critical : dict, optional
+        The table of a critical sweep: per criterion, accident vehicle speeds [km/h], their
+        statuses and counts.
+    extra : dict
+        Further results, e.g. ``comparisons`` (group, outcome) of a critical sweep.
+    order : list of tuple
+        Per point, its place in a single run's order.
+    shard : (int, int), optional
+        (I, N) when this is the I-th of N shards.
+    fragility : dict, optional
+        The fragility table of a whole fragility sweep (`~.fragility.aggregate`).
+    """
 
     kind: str
     swept_paths: list[str]
@@ -58,7 +85,29 @@ class SweepOutcome:
 
 def shard_select(n: int, shard: tuple[int, int] | None, what: str = "", strict: bool = False) -> list[int]:
     """Indices 0..n-1 of the I-th of N disjoint, strided slices (all without a shard); with
-    ``strict`` an empty slice is refused (more shards than ``what`` to share)."""
+    ``strict`` an empty slice is refused (more shards than ``what`` to share).
+
+    Parameters
+    ----------
+    n : int
+        Number of items to share [-].
+    shard : (int, int), optional
+        (I, N), 1 <= I <= N; None for all items.
+    what : str
+        What is shared, for the message.
+    strict : bool
+        Refuse an empty slice.
+
+    Returns
+    -------
+    list of int
+        The indices k with k mod N = I - 1.
+
+    Raises
+    ------
+    ConfigError
+        With ``strict``, if the slice is empty.
+    """
     if shard is None:
         return list(range(n))
     i, count = shard
@@ -69,8 +118,27 @@ def shard_select(n: int, shard: tuple[int, int] | None, what: str = "", strict: 
     return sel
 
 
-def plan_grid(case: CaseConfig, raw: dict[str, Any], where: str, base_dir: Path | None) -> list[Point]:
-    """All points of a grid sweep, validated (nothing runs before every point is valid)."""
+def plan_grid(spec: CaseSpec) -> list[Point]:
+    """All points of a grid sweep, validated (nothing runs before every point is valid).
+
+    Parameters
+    ----------
+    spec : CaseSpec
+        A case with a ``grid`` sweep.
+
+    Returns
+    -------
+    list of Point
+        Every combination of the parameters' values (``combine`` "product"), or the values
+        taken together (``combine`` "zip"), in the parameters' order.
+
+    Raises
+    ------
+    ConfigError
+        If the sweep is too large, a key is swept twice, zipped lists differ in length, a
+        value or point is invalid, or the time step is beyond the stability limit.
+    """
+    case, where = spec.config, spec.where
     sweep = case.sweep
     assert isinstance(sweep, GridSweep)
     counts = [parameter_count(p, f"{where}: sweep.parameters[{i}]") for i, p in enumerate(sweep.parameters)]
@@ -89,7 +157,7 @@ def plan_grid(case: CaseConfig, raw: dict[str, Any], where: str, base_dir: Path 
         combos = list(zip(*axes, strict=True))
     else:
         combos = list(itertools.product(*axes))
-    points = [make_point(raw, tuple(c), where, base_dir, case.seed, case.seed_mode) for c in combos]
+    points = [make_point(spec, tuple(c)) for c in combos]
     check_time_steps(points, where)
     return points
 
@@ -103,23 +171,53 @@ def _run_plan(plan, jobs, progress, on_total, backend, journal, shard):
     return keep, points, run_points(points, jobs, progress, backend, journal=journal)
 
 
-def run_grid(case, raw, where, base_dir, jobs=None, progress=None, on_total=None, backend="threads", journal=None,
+def run_grid(spec: CaseSpec, jobs=None, progress=None, on_total=None, backend="threads", journal=None,
              shard=None) -> SweepOutcome:
-    """Evaluate every point of a grid sweep (of the shard's slice)."""
-    keep, points, metrics = _run_plan(plan_grid(case, raw, where, base_dir), jobs, progress, on_total, backend,
-                                      journal, shard)
-    return SweepOutcome(kind="grid", swept_paths=[p.path for p in case.sweep.parameters], points=points,
+    """Evaluate every point of a grid sweep (of the shard's slice).
+
+    Parameters
+    ----------
+    spec : CaseSpec
+        A case with a ``grid`` sweep.
+    jobs, progress, on_total, backend, journal, shard
+        As `run_sweep`.
+
+    Returns
+    -------
+    SweepOutcome
+        kind "grid", the points and their metrics.
+    """
+    keep, points, metrics = _run_plan(plan_grid(spec), jobs, progress, on_total, backend, journal, shard)
+    return SweepOutcome(kind="grid", swept_paths=[p.path for p in spec.config.sweep.parameters], points=points,
                         metrics=metrics, stages=["grid"] * len(points), order=[(k,) for k in keep], shard=shard)
 
 
-def run_fragility(case, raw, where, base_dir, jobs=None, progress=None, on_total=None, backend="threads",
+def run_fragility(spec: CaseSpec, jobs=None, progress=None, on_total=None, backend="threads",
                   journal=None, shard=None) -> SweepOutcome:
     """Every realisation of a fragility sweep (of the shard's slice), and, for a whole sweep,
-    its fragility table."""
+    its fragility table.
+
+    Parameters
+    ----------
+    spec : CaseSpec
+        A case with a ``fragility`` sweep.
+    jobs, progress, on_total, backend, journal, shard
+        As `run_sweep`.
+
+    Returns
+    -------
+    SweepOutcome
+        kind "fragility", the realisations and their metrics, and ``fragility``, the table of
+        `~.fragility.aggregate` (None for a shard).
+
+    References
+    ----------
+    Thesis 9.2, recommendation 4 (reliability analysis from many samples of the wind).
+    """
     from .fragility import aggregate, plan_fragility
 
-    keep, points, metrics = _run_plan(plan_fragility(case, raw, where, base_dir), jobs, progress, on_total, backend,
-                                      journal, shard)
+    case = spec.config
+    keep, points, metrics = _run_plan(plan_fragility(spec), jobs, progress, on_total, backend, journal, shard)
     return SweepOutcome(kind="fragility", swept_paths=["vehicle.speed", case.sweep.wind.path, "realisation"],
                         points=points, metrics=metrics, stages=["realisation"] * len(points),
                         order=[(k,) for k in keep], shard=shard,
@@ -127,7 +225,31 @@ def run_fragility(case, raw, where, base_dir, jobs=None, progress=None, on_total
 
 
 def critical_axes(case: CaseConfig, where: str) -> tuple[list[Any], list[float]]:
-    """Outer values and coarse vehicle speeds [m/s] of a critical sweep, checked."""
+    """Outer values and coarse vehicle speeds [m/s] of a critical sweep, checked.
+
+    Parameters
+    ----------
+    case : CaseConfig
+        A case with a ``critical`` sweep.
+    where : str
+        The config, for messages.
+
+    Returns
+    -------
+    outer_values : list
+        Values of the outer parameter [SI unit of its key].
+    speeds : list of float
+        The coarse grid of vehicle speeds [m/s].
+
+    Raises
+    ------
+    ConfigError
+        If the outer path is vehicle.speed, the sweep is too large or a value is invalid.
+
+    References
+    ----------
+    Thesis 4.7.2 (gust speeds 10-30 m/s against vehicle speeds 20-150 km/h).
+    """
     sweep = case.sweep
     assert isinstance(sweep, CriticalSweep)
     if sweep.outer.path == "vehicle.speed":
@@ -147,7 +269,22 @@ def realisation_seed(case: CaseConfig, base: Point, r: int) -> int:
     """Seed of realisation ``r`` of a critical sweep's point: realisation 0 is the point's own
     seed (a one-realisation sweep is the plain table); realisation r >= 1 draws from the case
     seed and 'realisation=r' (common mode: one road per realisation for every speed and outer
-    value, common random numbers) or from the point's id and r (per_point)."""
+    value, common random numbers) or from the point's id and r (per_point).
+
+    Parameters
+    ----------
+    case : CaseConfig
+        The sweep's case (its ``seed`` and ``seed_mode``).
+    base : Point
+        The point of realisation 0.
+    r : int
+        Realisation number [-].
+
+    Returns
+    -------
+    int
+        The seed [-].
+    """
     if r == 0:
         return base.seed
     if case.seed_mode == "common":
@@ -155,28 +292,49 @@ def realisation_seed(case: CaseConfig, base: Point, r: int) -> int:
     return point_seed(case.seed, f"{base.id};realisation={r}")
 
 
-def _critical_point(case, raw, where, base_dir, cache, o, v, r) -> Point:
+def _critical_point(spec: CaseSpec, cache: dict, o, v: float, r: int) -> Point:
     """The point (outer value o, vehicle speed v [m/s], realisation r), validated once per (o, v)."""
+    case = spec.config
     key = (repr(o), _speed_key(v))
     base = cache.get(key)
     if base is None:
-        base = make_point(raw, ((case.sweep.outer.path, o), ("vehicle.speed", v)), where, base_dir, case.seed,
-                          case.seed_mode)
+        base = make_point(spec, ((case.sweep.outer.path, o), ("vehicle.speed", v)))
         cache[key] = base
     if case.sweep.realisations == 1:
         return base
     return dataclasses.replace(base, values=(*base.values, ("realisation", r)), seed=realisation_seed(case, base, r))
 
 
-def plan_critical(case: CaseConfig, raw: dict[str, Any], where: str, base_dir: Path | None,
-                  outer_indices: list[int] | None = None) -> list[Point]:
+def plan_critical(spec: CaseSpec, outer_indices: list[int] | None = None) -> list[Point]:
     """The coarse-grid points of a critical sweep (of the given outer values), validated, in
-    the order (outer value, realisation, speed)."""
+    the order (outer value, realisation, speed).
+
+    Parameters
+    ----------
+    spec : CaseSpec
+        A case with a ``critical`` sweep.
+    outer_indices : list of int, optional
+        Indices of the outer values to plan; all when None.
+
+    Returns
+    -------
+    list of Point
+
+    Raises
+    ------
+    ConfigError
+        As `critical_axes`, for an invalid point, or a time step beyond the stability limit.
+
+    References
+    ----------
+    Thesis 4.7.2.
+    """
+    case, where = spec.config, spec.where
     outer_values, speeds = critical_axes(case, where)
     sel = range(len(outer_values)) if outer_indices is None else outer_indices
     cache: dict = {}
     points = [
-        _critical_point(case, raw, where, base_dir, cache, outer_values[oi], v, r)
+        _critical_point(spec, cache, outer_values[oi], v, r)
         for oi in sel
         for r in range(case.sweep.realisations)
         for v in speeds
@@ -185,21 +343,38 @@ def plan_critical(case: CaseConfig, raw: dict[str, Any], where: str, base_dir: P
     return points
 
 
-def plan_sweep(case: CaseConfig, raw: dict[str, Any], where: str, base_dir: Path | None) -> list[Point]:
-    """Check a sweep without running it: every point it starts from, validated."""
+def plan_sweep(spec: CaseSpec) -> list[Point]:
+    """Check a sweep without running it: every point it starts from, validated.
+
+    Parameters
+    ----------
+    spec : CaseSpec
+        The case.
+
+    Returns
+    -------
+    list of Point
+        A grid's or fragility sweep's points; a critical sweep's coarse grid, its
+        comparisons' included (the bisection points are not known in advance).
+
+    Raises
+    ------
+    ConfigError
+        If the case has no ``sweep:`` section or a point is invalid.
+    """
+    case, where = spec.config, spec.where
     if case.sweep is None:
         raise ConfigError(f"{where}: sweep: the config has no 'sweep:' section")
     if case.sweep.kind == "grid":
-        return plan_grid(case, raw, where, base_dir)
+        return plan_grid(spec)
     if case.sweep.kind == "fragility":
         from .fragility import plan_fragility
 
-        return plan_fragility(case, raw, where, base_dir)
-    points = plan_critical(case, raw, where, base_dir)
+        return plan_fragility(spec)
+    points = plan_critical(spec)
     outer_values, _ = critical_axes(case, where)
     for comp in case.sweep.comparisons:
-        c_raw, c_case = comparison_config(raw, comp, outer_values, where, base_dir)
-        points += plan_critical(c_case, c_raw, f"{where} (sweep.comparisons: {comp.group})", base_dir)
+        points += plan_critical(comparison_case(spec, comp, outer_values))
     return points
 
 
@@ -224,16 +399,26 @@ def _flag(metrics: dict[str, Any], crit: str) -> bool | None:
 def quantile_speeds(values: np.ndarray, q: float) -> float:
     """Empirical quantile of accident speeds [km/h] across realisations, 'none in range'
     counting as +inf (a quantile above the last finding is 'none'); the inverted CDF, so
-    the result is always one of the realisations' values."""
+    the result is always one of the realisations' values.
+
+    Parameters
+    ----------
+    values : numpy.ndarray
+        Accident speeds of the realisations [km/h], NaN for none in range.
+    q : float
+        Quantile [-], 0 to 1.
+
+    Returns
+    -------
+    float
+        The quantile [km/h]; +inf when it falls on 'none in range'.
+    """
     v = np.where(np.isnan(values), np.inf, values)
     return float(np.quantile(v, q, method="inverted_cdf"))
 
 
 def run_critical(
-    case: CaseConfig,
-    raw: dict[str, Any],
-    where: str,
-    base_dir: Path | None,
+    spec: CaseSpec,
     jobs: int | None = None,
     progress: Callable[[int], None] | None = None,
     on_total: Callable[[int], None] | None = None,
@@ -250,7 +435,33 @@ def run_critical(
     lowest speed at which the vehicle does not reach the window in its lane), and numerical
     failures are counted. With N realisations the table holds, per criterion, the median
     accident speed across them and the band between the sweep's lower and upper quantiles.
+
+    Parameters
+    ----------
+    spec : CaseSpec
+        A case with a ``critical`` sweep.
+    jobs, progress, on_total, backend, journal, shard
+        As `run_sweep`; a shard takes a slice of the outer values.
+
+    Returns
+    -------
+    SweepOutcome
+        kind "critical"; ``critical`` holds, per criterion (and 'lost'), the accident vehicle
+        speed [km/h] (the upper end of its final bracket, NaN when none in range), its status
+        ("found", "found_coarse", "at_range_start", "found_above_unassessed",
+        "none_in_range"), the count of passes above the first failure (non_monotone) and,
+        with realisations, the quantile band [km/h]; comparisons under ``extra``.
+
+    Raises
+    ------
+    ConfigError
+        As `plan_critical`, or for a shard that would hold no outer value.
+
+    References
+    ----------
+    Thesis 4.7.2 and Figure 4.30 (accident vehicle speeds); 4.6.1 (the criteria).
     """
+    case, where = spec.config, spec.where
     sweep = case.sweep
     assert isinstance(sweep, CriticalSweep)
     outer_path = sweep.outer.path
@@ -263,10 +474,10 @@ def run_critical(
     cache: dict = {}
 
     def point(oi: int, v: float, r: int) -> Point:
-        return _critical_point(case, raw, where, base_dir, cache, outer_values[oi], v, r)
+        return _critical_point(spec, cache, outer_values[oi], v, r)
 
     # 1. the coarse grid, validated in full before anything runs
-    grid_points = plan_critical(case, raw, where, base_dir, sel)
+    grid_points = plan_critical(spec, sel)
     n_bisect_est = len(sel) * n_real * len(criteria) * max(1, math.ceil(math.log2(max(2.0, (speeds[1] - speeds[0]) / res if len(speeds) > 1 else 2.0))))
     if on_total:
         on_total(len(grid_points) + n_bisect_est)
@@ -373,7 +584,7 @@ def run_critical(
                 key = (oi, r, crit)
                 row_status.append(status[key])
                 if key in brackets:
-                    per[i, r] = round(brackets[key][1] * 3.6, 9)
+                    per[i, r] = round(kmh(brackets[key][1]), 9)
             st.append(_row_status(row_status, per[i]))
             nm.append(sum(non_monotone[(oi, r, crit)] for r in range(n_real)))
         table[f"accident_vehicle_speed_{crit}"] = np.array([quantile_speeds(row, 0.5) for row in per])
@@ -402,9 +613,8 @@ def run_critical(
         table["label"] = sweep.label
     comparisons = []
     for comp in sweep.comparisons:
-        c_raw, c_case = comparison_config(raw, comp, outer_values, where, base_dir)
-        c_out = run_critical(c_case, c_raw, f"{where} (sweep.comparisons: {comp.group})", base_dir, jobs, progress,
-                             None, backend, journal=journal, shard=shard)
+        c_out = run_critical(comparison_case(spec, comp, outer_values), jobs, progress, None, backend,
+                             journal=journal, shard=shard)
         c_out.critical["label"] = comp.label
         comparisons.append((comp.group, c_out))
     if comparisons:
@@ -425,35 +635,52 @@ def _row_status(statuses: list[str], speeds_kmh: np.ndarray) -> str:
     return "found"
 
 
-def comparison_config(raw: dict[str, Any], comp, outer_values, where: str, base_dir):
-    """The raw mapping and validated case of a critical sweep's comparison."""
-    import copy
+def comparison_case(spec: CaseSpec, comp, outer_values) -> CaseSpec:
+    """The case of a critical sweep's comparison table: the comparison's ``set`` values applied,
+    its outer path (default the sweep's) over the same outer values, no comparisons of its own.
 
-    from ..config.loading import set_dotted, validate_case
+    Parameters
+    ----------
+    spec : CaseSpec
+        The critical sweep's case.
+    comp : object
+        One of ``sweep.comparisons`` (its ``group``, ``set`` values and ``outer_path``).
+    outer_values : list
+        The outer values of the main table [SI unit of the outer key].
 
-    data = copy.deepcopy(raw)
-    sweep = data["sweep"]
-    sweep.pop("comparison", None)
-    sweep.pop("comparisons", None)
-    for path, value in comp.set.items():
-        set_dotted(data, path, value)
-    sweep = data["sweep"]
-    sweep["outer"] = {"path": comp.outer_path or sweep["outer"]["path"], "values": list(outer_values)}
-    return data, validate_case(data, f"{where} (sweep.comparison)", base_dir)
+    Returns
+    -------
+    CaseSpec
+        The comparison's case, named after its group in messages.
+
+    Raises
+    ------
+    ConfigError
+        If the edited case is not valid.
+    """
+    def edit(data: dict[str, Any]) -> None:
+        sweep = data["sweep"]
+        sweep.pop("comparison", None)
+        sweep.pop("comparisons", None)
+        for path, value in comp.set.items():
+            set_dotted(data, path, value)
+        sweep = data["sweep"]
+        sweep["outer"] = {"path": comp.outer_path or sweep["outer"]["path"], "values": list(outer_values)}
+
+    named = spec.derive(edit, f"{spec.where} (sweep.comparison)")
+    # its points and messages are named after the comparison's group
+    return dataclasses.replace(named, where=f"{spec.where} (sweep.comparisons: {comp.group})")
 
 
-def run_sweep(case, raw, where, base_dir, jobs=None, progress=None, on_total=None, backend="threads", journal=None,
+def run_sweep(spec: CaseSpec, jobs=None, progress=None, on_total=None, backend="threads", journal=None,
               shard=None) -> SweepOutcome:
     """Run the sweep a case's ``sweep:`` section describes.
 
     Parameters
     ----------
-    case, raw : CaseConfig, dict
-        The validated config and the raw mapping it came from (points are built from it).
-    where : str
-        Name of the config (file) for messages.
-    base_dir : Path or None
-        Folder of the config, for relative paths.
+    spec : CaseSpec
+        The case (its validated config and the mapping its points are built from; a
+        :class:`crosswind_cli.case.Case`).
     jobs : int, optional
         Parallel workers (None or 0: all cores).
     progress, on_total : callable, optional
@@ -464,8 +691,24 @@ def run_sweep(case, raw, where, base_dir, jobs=None, progress=None, on_total=Non
         Finished points (skipped when resuming) and where new ones are recorded.
     shard : (int, int), optional
         Run only the I-th of N disjoint slices of the points (``cw sweep --shard I/N``).
+
+    Returns
+    -------
+    SweepOutcome
+        The points, their metrics and, for a critical sweep, the table of accident vehicle
+        speeds [km/h] (``outcome.critical``); for a fragility sweep the fragility table.
+
+    Raises
+    ------
+    ConfigError
+        If the case has no ``sweep:`` section, or for an invalid sweep or point.
+
+    References
+    ----------
+    Thesis 4.7.2 (critical), 9.2 recommendation 4 (fragility).
     """
+    case = spec.config
     if case.sweep is None:
-        raise ConfigError(f"{where}: sweep: the config has no 'sweep:' section")
+        raise ConfigError(f"{spec.where}: sweep: the config has no 'sweep:' section")
     run = {"grid": run_grid, "critical": run_critical, "fragility": run_fragility}[case.sweep.kind]
-    return run(case, raw, where, base_dir, jobs, progress, on_total, backend, journal=journal, shard=shard)
+    return run(spec, jobs, progress, on_total, backend, journal=journal, shard=shard)

@@ -1,0 +1,727 @@
+"""Figures of sweeps (``cw sweep``): a critical sweep's accident vehicle speeds and its
+simulated points (kind ``critical``), a grid sweep's safety or comfort metrics against the
+swept key (kind ``grid``), and a fragility sweep's probability curves (kind ``fragility``)."""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+
+from ..config.models import CaseConfig
+from ..config.units import kmh
+from ..constants import CRITERIA
+from ..errors import ConfigError
+from ..results.reading import ResultsFile, ResultsGroup
+from .captions import assessment_window, case_summary, criterion_labels, path_label, value_text
+from .style import (
+    COMPARISON_STYLE,
+    CRITERION_STYLE,
+    Canvas,
+    axis_label,
+    convert,
+    legend,
+    num,
+    unit_label,
+)
+
+
+def _swept_paths(points: ResultsGroup) -> list[str]:
+    columns = [str(c) for c in np.ravel(points.attrs.get("columns", list(points.arrays)))]
+    return [c for c in columns if c in points and "." in c and c != "vehicle_speed_kmh"]
+
+
+def _axis_values(points: ResultsGroup, path: str) -> tuple[np.ndarray, str]:
+    """Values of a swept key for an axis, and its label (vehicle speed in km/h)."""
+    name = path_label(path)
+    if path == "vehicle.speed" and "vehicle_speed_kmh" in points:
+        return np.asarray(points["vehicle_speed_kmh"], dtype=float), axis_label(name, "km/h")
+    values, unit = np.asarray(points[path], dtype=float), points.units.get(path, "")
+    return values, axis_label(name, unit)
+
+
+def draw_critical(canvas: Canvas, data: ResultsFile, case: CaseConfig) -> None:
+    """The figures of a critical sweep: ``accident_speed.png`` (the accident vehicle speed
+    [km/h] of each criterion against the outer value, e.g. the gust speed [m/s], with the
+    band across realisations), ``accident_speed_comparison.png`` when the sweep has
+    comparisons, and ``points_map.png`` (every simulated point's verdict and max |LTR_v| [-]).
+
+    Parameters
+    ----------
+    canvas : Canvas
+        Where the figures go.
+    data : ResultsFile
+        The sweep file (``/critical``, ``/points``; ``/critical_<name>`` per comparison).
+    case : CaseConfig
+        Its validated config (thresholds, bisection resolution [m/s], comparisons, summary).
+    """
+    from matplotlib.lines import Line2D
+
+    d = data
+    c = d.groups["critical"]
+    points = d.groups["points"]
+    outer_path = str(c.attrs.get("outer_path", "wind.gust.speed"))
+    outer_name = (
+        "gust_speed" if outer_path == "wind.gust.speed" and "gust_speed" in c else outer_path
+    )
+    if outer_name not in c:
+        raise ConfigError(f"{data.path}: /critical lacks the outer values '{outer_name}'")
+    x = np.asarray(c[outer_name], dtype=float)
+    x_label = axis_label(path_label(outer_path), c.units.get(outer_name, ""))
+    criteria = _critical_criteria(c)
+    labels = criterion_labels(case)
+    stage = np.asarray(points.get("stage", np.array(["grid"] * len(x))), dtype=object)
+    speeds = np.asarray(
+        points.get(
+            "vehicle_speed_kmh",
+            kmh(np.asarray(points.get("vehicle.speed", []), dtype=float)),
+        ),
+        dtype=float,
+    )
+    grid_kmh = speeds[stage == "grid"] if speeds.size == stage.size and np.any(stage == "grid") else speeds
+    v_lo = float(np.nanmin(grid_kmh)) if grid_kmh.size else np.nan
+    v_hi = float(np.nanmax(grid_kmh)) if grid_kmh.size else np.nan
+    resolution = getattr(case.sweep, "resolution", None)
+    summary = case_summary(
+        case,
+        skip=("vehicle.speed", outer_path),
+        extra=(
+            f"speeds {v_lo:.0f}-{v_hi:.0f} km/h searched"
+            + (f", bisected to {kmh(float(resolution)):.3g} km/h" if resolution else ""),
+        ),
+    )
+
+    pad = max(5.0, 0.06 * (v_hi - v_lo)) if np.isfinite(v_lo) else 5.0
+    fig, ax = canvas.figure(size=(10.0, 7.5))
+    any_start = any_none = any_nonmono = False
+    n_real = int(c.attrs.get("realisations", 1))
+    lost_speed = (np.asarray(c["accident_vehicle_speed_lost"], dtype=float) if "accident_vehicle_speed_lost" in c
+                  else np.full(x.size, np.nan))
+    if np.isfinite(lost_speed).any():
+        ax.plot(x, lost_speed, color="black", ls="none", marker="X", ms=11, zorder=20,
+                label="lost before the window from this speed (leaves its lane; no verdict above it)")
+    for k, crit in enumerate(criteria):
+        colour, marker, size = CRITERION_STYLE.get(crit, (f"C{k}", "o", 6))
+        y = np.asarray(c[f"accident_vehicle_speed_{crit}"], dtype=float)
+        status = np.asarray(
+            c.get(f"status_{crit}", np.array(["found"] * y.size)), dtype=object
+        )
+        nonmono = np.asarray(c.get(f"non_monotone_{crit}", np.zeros(y.size)), dtype=float)
+        text = labels.get(crit, crit.replace("_", " "))
+        if np.all(np.isnan(y)):
+            text += ": no failure in the range at any value"
+        elif np.any(np.isnan(y)):
+            text += ": none in range at some values"
+        z = 3 + k  # the larger markers below, so coinciding ones stay visible
+        if f"accident_vehicle_speed_{crit}_low" in c:
+            _draw_band(ax, c, crit, x, colour, v_hi + 0.55 * pad)
+        ax.plot(
+            x,
+            y,
+            color=colour,
+            lw=1.6,
+            marker=marker,
+            ms=size,
+            mfc="none",
+            mew=1.8,
+            label=text,
+            zorder=z,
+        )
+        start = status == "at_range_start"
+        if np.any(start):
+            any_start = True
+            ax.plot(
+                x[start],
+                y[start],
+                ls="none",
+                marker=marker,
+                ms=size,
+                color=colour,
+                mfc=colour,
+                zorder=z,
+            )
+        none = np.isnan(y) & ~np.isfinite(lost_speed)  # where the vehicle is lost, 'lost' is drawn instead
+        if np.any(none) and np.isfinite(v_hi):
+            any_none = True
+            ax.plot(
+                x[none],
+                np.full(none.sum(), v_hi + 0.55 * pad),
+                ls="none",
+                marker=marker,
+                ms=size,
+                mfc="none",
+                mew=1.2,
+                color=colour,
+                alpha=0.45,
+                zorder=z,
+            )
+        for xi, yi, nm in zip(x, y, nonmono, strict=True):
+            if nm > 0 and np.isfinite(yi) and n_real == 1:  # with realisations the band shows the scatter
+                any_nonmono = True
+                ax.annotate(
+                    "*",
+                    (xi, yi),
+                    xytext=(7, 3),
+                    textcoords="offset points",
+                    color=colour,
+                    fontsize=14,
+                    fontweight="bold",
+                )
+    if np.isfinite(v_lo):
+        ax.axhspan(v_lo, v_hi, color="0.5", alpha=0.07, lw=0)
+        ax.axhline(v_lo, color="0.4", ls=":", lw=1)
+        ax.axhline(v_hi, color="0.4", ls=":", lw=1)
+        ax.set_ylim(v_lo - pad, v_hi + pad)
+    handles, texts = ax.get_legend_handles_labels()
+    grey = "0.3"
+    handles.append(Line2D([], [], color=grey, ls=":", lw=1))
+    texts.append(f"speed range searched ({v_lo:.0f}-{v_hi:.0f} km/h)")
+    if any_start:
+        handles.append(Line2D([], [], ls="none", marker="o", color=grey, mfc=grey))
+        texts.append(
+            "filled marker: fails already at the lowest speed searched (accident speed \u2264 it)"
+        )
+    if any_none:
+        handles.append(Line2D([], [], ls="none", marker="o", color=grey, mfc="none", alpha=0.45))
+        texts.append("faint marker above the range: no failure up to the highest speed")
+    if any_nonmono:
+        handles.append(Line2D([], [], ls="none", marker="$*$", color=grey, ms=10))
+        texts.append("*: some faster grid speeds pass again (not monotone)")
+    ax.legend(
+        handles,
+        texts,
+        loc="upper center",
+        bbox_to_anchor=(0.5, -0.11),
+        ncols=2,
+        fontsize=8.5,
+        frameon=False,
+    )
+    if x.size <= 12:
+        ax.set_xticks(x)
+    pad_x = 0.08 * (x.max() - x.min()) if x.size > 1 else 1.0
+    ax.set_xlim(x.min() - pad_x, x.max() + pad_x)
+    ax.set_xlabel(x_label)
+    ax.set_ylabel(
+        axis_label(
+            "accident vehicle speed",
+            c.units.get(f"accident_vehicle_speed_{criteria[0]}", "km/h") if criteria else "km/h",
+        )
+    )
+    canvas.save(
+        fig,
+        "accident_speed.png",
+        f"Accident vehicle speed of each criterion against {path_label(outer_path)}",
+        summary,
+    )
+
+    listed = [comparison.group for comparison in getattr(case.sweep, "comparisons", [])]
+    others = [g for g in listed if g in d.groups] + sorted(
+        g for g in d.groups if g.startswith("critical_") and g not in listed)
+    if others:
+        _draw_critical_comparison(canvas, data, case, ["critical"] + others, summary)
+    _draw_points_map(canvas, case, points, outer_path, summary)
+
+
+def _critical_criteria(c) -> list[str]:
+    """The criteria of a /critical group (its 'criteria' attribute; older files: by names)."""
+    if "criteria" in c.attrs:
+        return [str(k) for k in np.atleast_1d(c.attrs["criteria"])]
+    return [k for k in CRITERIA if f"accident_vehicle_speed_{k}" in c]
+
+
+def _draw_band(ax, c, crit: str, x: np.ndarray, colour: str, none_level: float) -> None:
+    """The band across realisations (low and high quantiles), 'none' drawn at ``none_level``."""
+    lo = np.asarray(c[f"accident_vehicle_speed_{crit}_low"], dtype=float)
+    hi = np.asarray(c[f"accident_vehicle_speed_{crit}_high"], dtype=float)
+    hi = np.where(np.isnan(hi) & np.isfinite(lo), none_level, hi)
+    ok = np.isfinite(lo) & np.isfinite(hi)
+    if ok.any():
+        ax.fill_between(x, np.where(ok, lo, np.nan), np.where(ok, hi, np.nan), color=colour, alpha=0.13, lw=0)
+
+
+def _draw_critical_comparison(canvas: Canvas, data: ResultsFile, case: CaseConfig, groups: list[str],
+                              summary: str) -> None:
+    """One panel per criterion: the accident speed of the main sweep and of each comparison
+    (e.g. passing the tower, without the tower, the open ground: thesis Figure 8.28), with the
+    band across realisations where there are several."""
+    d = data
+    main = d.groups["critical"]
+    criteria = _critical_criteria(main)
+    n = len(criteria)
+    ncols = min(3, n)
+    nrows = int(math.ceil(n / ncols))
+    fig, axes = canvas.figure(size=(4.2 * ncols, 3.6 * nrows + 1.2), nrows=nrows, ncols=ncols)
+    axes = np.atleast_1d(axes).ravel()
+    labels = criterion_labels(case)
+    top = 0.0
+    for name in groups:
+        g = d.groups[name]
+        for crit in criteria:
+            for key in (f"accident_vehicle_speed_{crit}", f"accident_vehicle_speed_{crit}_high"):
+                if key in g:
+                    vals = np.asarray(g[key], dtype=float)
+                    if np.isfinite(vals).any():
+                        top = max(top, float(np.nanmax(vals)))
+    top = top + 10.0 if top > 0 else 160.0
+    for k, crit in enumerate(criteria):
+        ax = axes[k]
+        for j, name in enumerate(groups):
+            g = d.groups[name]
+            if f"accident_vehicle_speed_{crit}" not in g:
+                continue
+            outer_path = str(g.attrs.get("outer_path", "wind.gust.speed"))
+            outer_name = "gust_speed" if outer_path == "wind.gust.speed" and "gust_speed" in g else outer_path
+            x = np.asarray(g[outer_name], dtype=float)
+            y = np.asarray(g[f"accident_vehicle_speed_{crit}"], dtype=float)
+            colour = f"C{j}"
+            text = str(g.attrs.get("label", "the main sweep" if name == "critical" else name))
+            if f"accident_vehicle_speed_{crit}_low" in g:
+                _draw_band(ax, g, crit, x, colour, top)
+            ax.plot(x, y, color=colour, ls=COMPARISON_STYLE[j % len(COMPARISON_STYLE)], marker="o", ms=5, lw=1.6,
+                    label=text if k == 0 else None)
+            none = np.isnan(y)
+            if "accident_vehicle_speed_lost" in g:
+                # where the vehicle is lost before the window, no failure below that speed: a cross there
+                lost = np.asarray(g["accident_vehicle_speed_lost"], dtype=float)
+                at = none & np.isfinite(lost)
+                if at.any():
+                    ax.plot(x[at], lost[at], ls="none", marker="x", ms=8, mew=2, color=colour,
+                            label="lost before the window from this speed (no failure below)" if k == 0 and j == 0
+                            else None)
+                none &= ~np.isfinite(lost)
+            if none.any():
+                ax.plot(x[none], np.full(none.sum(), top), ls="none", marker="o", ms=5, mfc="none", color=colour,
+                        alpha=0.5)
+        ax.set_title(labels.get(crit, crit.replace("_", " ")), fontsize=9)
+        ax.set_ylim(0.0, top + 8.0)
+        ax.set_xlabel("wind speed [m/s]")
+        ax.set_ylabel("accident vehicle speed [km/h]")
+        ax.grid(alpha=0.3)
+    for ax in axes[n:]:
+        ax.set_visible(False)
+    fig.legend(loc="outside lower center", ncols=1, fontsize=8.5, frameon=False)
+    canvas.save(
+        fig,
+        "accident_speed_comparison.png",
+        "Accident vehicle speed per criterion: the main sweep against its comparisons (median and band "
+        "across realisations; open markers at the top: none in range)",
+        summary,
+    )
+
+
+def _draw_points_map(canvas: Canvas, case: CaseConfig, points: ResultsGroup, outer_path: str, summary: str) -> None:
+    from matplotlib.lines import Line2D
+
+    if outer_path not in points or "max_abs_ltr_v" not in points:
+        return
+    x, x_label = _axis_values(points, outer_path)
+    if "vehicle_speed_kmh" in points:
+        y, y_label = (
+            np.asarray(points["vehicle_speed_kmh"], dtype=float),
+            axis_label("vehicle speed", "km/h"),
+        )
+    else:
+        y, y_label = _axis_values(points, "vehicle.speed")
+    ltr = np.asarray(points["max_abs_ltr_v"], dtype=float)
+    n = ltr.size
+    stage = np.asarray(points.get("stage", np.array(["grid"] * n)), dtype=object)
+    crits = [k for k in CRITERIA if k in points]
+    fails = np.zeros(n, dtype=bool)
+    for k in crits:
+        fails |= np.asarray(points[k], dtype=bool)
+    thr = float(case.assessment.thresholds.ltr)
+
+    fig, ax = canvas.figure()
+    grid = stage == "grid"
+    common = dict(c=None, cmap="RdYlGn_r", vmin=0.0, vmax=1.0, edgecolors="black", linewidths=0.8)
+    sc = None
+    for mask, marker, size in (
+        (grid & ~fails, "o", 150),
+        (grid & fails, "X", 190),
+        (~grid & ~fails, "o", 30),
+        (~grid & fails, "X", 40),
+    ):
+        if np.any(mask):
+            kw = dict(common, c=ltr[mask])
+            if size < 100:
+                kw.update(edgecolors="0.3", linewidths=0.5)
+            sc = ax.scatter(
+                x[mask], y[mask], marker=marker, s=size, zorder=3 if size > 100 else 4, **kw
+            )
+    if sc is not None:
+        cb = fig.colorbar(sc, ax=ax, pad=0.02)
+        cb.set_label(axis_label("max |LTR_v| in the assessment window", "1"))
+        cb.ax.axhline(thr, color="black", lw=2)
+        ticks = sorted(
+            {0.0, 0.2, 0.4, 0.6, 0.8, 1.0, thr} - {t for t in (0.8, 1.0) if abs(t - thr) < 0.06}
+        )
+        cb.set_ticks(ticks, labels=[f"{t:g} (limit)" if t == thr else f"{t:g}" for t in ticks])
+    handles = [
+        Line2D(
+            [],
+            [],
+            ls="none",
+            marker="o",
+            ms=11,
+            mfc="0.85",
+            mec="black",
+            label="coarse grid: no accident",
+        ),
+        Line2D(
+            [],
+            [],
+            ls="none",
+            marker="X",
+            ms=12,
+            mfc="0.85",
+            mec="black",
+            label="coarse grid: an accident (any criterion)",
+        ),
+    ]
+    if np.any(~grid):
+        handles += [
+            Line2D(
+                [],
+                [],
+                ls="none",
+                marker="o",
+                ms=5,
+                mfc="0.85",
+                mec="0.3",
+                label="bisection point: no accident",
+            ),
+            Line2D(
+                [],
+                [],
+                ls="none",
+                marker="X",
+                ms=6,
+                mfc="0.85",
+                mec="0.3",
+                label="bisection point: an accident",
+            ),
+        ]
+    ax.legend(
+        handles=handles,
+        loc="upper left",
+        bbox_to_anchor=(0.0, -0.12),
+        ncols=2,
+        fontsize=8.5,
+        frameon=False,
+    )
+    ux = np.unique(x)
+    if ux.size <= 12:
+        ax.set_xticks(ux)
+    pad = 0.08 * (ux.max() - ux.min()) if ux.size > 1 else 1.0
+    ax.set_xlim(ux.min() - pad, ux.max() + pad)
+    ax.set_xlabel(x_label)
+    ax.set_ylabel(y_label)
+    names = ", ".join(k.replace("_", " ") for k in crits)
+    canvas.save(
+        fig,
+        "points_map.png",
+        "Simulated points: verdicts and max |LTR_v|",
+        f"accident = any of {names}; {summary}",
+    )
+
+
+def draw_grid(canvas: Canvas, data: ResultsFile, case: CaseConfig) -> None:
+    """The figure of a grid sweep against its first swept key (one line per combination of
+    the others): ``comfort_speed.png`` when the points carry ride comfort (weighted r.m.s.
+    accelerations [m/s^2] beside the ISO 2631-1 scale), else ``points.png`` (max |LTR_v| [-],
+    max lateral displacement [m], max |yaw| [deg], min tyre force [kN] with their limits).
+
+    Parameters
+    ----------
+    canvas : Canvas
+        Where the figure goes.
+    data : ResultsFile
+        The sweep file (``/points``).
+    case : CaseConfig
+        Its validated config (thresholds, assessment and comfort windows, summary).
+    """
+    points = data.groups["points"]
+    swept = _swept_paths(points)
+    if not swept:
+        raise ConfigError(f"{data.path}: /points names no swept parameter")
+    if "a_v" in points:
+        _draw_comfort_speed(canvas, case, points, swept)
+    else:
+        _draw_points(canvas, case, points, swept)
+
+
+def _series_groups(points: ResultsGroup, swept: list[str]) -> list[tuple[str, np.ndarray]]:
+    """(label, row indices sorted along the first swept key) per combination of the others."""
+    first, others = swept[0], swept[1:]
+    x, _ = _axis_values(points, first)
+    n = x.size
+    if not others:
+        return [("", np.argsort(x, kind="stable"))]
+    keys = [tuple(float(points[p][i]) for p in others) for i in range(n)]
+    out = []
+    for key in sorted(set(keys)):
+        rows = np.array([i for i in range(n) if keys[i] == key], dtype=int)
+        rows = rows[np.argsort(x[rows], kind="stable")]
+        text = ", ".join(
+            value_text(p, v, points.units.get(p, "")) for p, v in zip(others, key, strict=True)
+        )
+        out.append((text, rows))
+    return out
+
+
+def _draw_points(canvas: Canvas, case: CaseConfig, points: ResultsGroup, swept: list[str]) -> None:
+    thr = case.assessment.thresholds
+    x, x_label = _axis_values(points, swept[0])
+    groups = _series_groups(points, swept)
+    metrics = [
+        ("max_abs_ltr_v", "max |LTR_v|", "1", float(thr.ltr), "overturning limit"),
+        (
+            "max_lateral",
+            "max lateral displacement",
+            "m",
+            float(thr.lateral_deviation),
+            "course deviation limit",
+        ),
+        (
+            "max_abs_yaw",
+            "max |yaw angle|",
+            "deg",
+            math.degrees(float(thr.yaw)),
+            "rotation limit",
+        ),
+        (
+            "min_wheel_fz",
+            "min tyre normal force",
+            "kN",
+            float(thr.wheel_load) * 1e-3,
+            "wheel unloading",
+        ),
+    ]
+    metrics = [m for m in metrics if m[0] in points]
+    ncols = 2 if len(metrics) > 1 else 1
+    nrows = math.ceil(len(metrics) / ncols)
+    fig, axes = canvas.figure(nrows, ncols, size=(11.0, 3.4 * nrows + 1.4), sharex=True, squeeze=False)
+    for ax in axes.ravel()[len(metrics) :]:
+        ax.set_visible(False)
+    markers = "osD^vP*X"
+    series_handles = []
+    for ax, (name, quantity, target, limit, limit_text) in zip(axes.ravel(), metrics, strict=False):
+        values, unit = convert(points[name], points.units.get(name, target), target)
+        lines = []
+        for j, (text, rows) in enumerate(groups):
+            (line,) = ax.plot(
+                x[rows],
+                values[rows],
+                marker=markers[j % len(markers)],
+                lw=1.4,
+                ms=5,
+                color=f"C{j}",
+                label=text or quantity,
+            )
+            lines.append(line)
+        series_handles = series_handles or lines
+        finite = values[np.isfinite(values)]
+        unit_note = ""
+        if (
+            name == "max_lateral"
+            and finite.size
+            and finite.min() > 0
+            and finite.max() / finite.min() > 100
+        ):
+            ax.set_yscale("log")
+            unit_note = " (log scale)"
+        limit_label = f"{limit_text} {num(limit)} {unit_label(unit)}".replace(" -", "")
+        lo, hi = ax.get_ylim()
+        if finite.size and limit > 0 and finite.max() < 0.3 * limit:
+            ax.set_title(
+                f"{limit_label}: far above these values", fontsize=8.5, color="tab:red", loc="right"
+            )
+        else:
+            line = ax.axhline(limit, color="tab:red", ls="--", lw=1.1, label=limit_label)
+            first = ax is axes.ravel()[0] and len(groups) > 1
+            ax.legend(handles=(lines if first else []) + [line], loc="best", fontsize=8)
+        ax.set_ylabel(axis_label(quantity + unit_note, unit))
+    visible = [ax for ax in axes.ravel() if ax.get_visible()]
+    for ax in visible:
+        r, c_ = divmod(list(axes.ravel()).index(ax), ncols)
+        below = r + 1 < nrows and axes[r + 1, c_].get_visible()
+        if not below:
+            ax.set_xlabel(x_label)
+            ax.xaxis.set_tick_params(labelbottom=True)
+    if len(groups) > 1 and not axes.ravel()[0].get_legend():
+        axes.ravel()[0].legend(handles=series_handles, loc="best", fontsize=8)
+    ux = np.unique(x)
+    if ux.size <= 12:
+        for ax in axes.ravel():
+            ax.set_xticks(ux)
+    summary = case_summary(case, skip=tuple(swept), extra=(assessment_window(case),))
+    canvas.save(
+        fig, "points.png", f"Safety metrics against {path_label(swept[0])}", summary
+    )
+
+
+def _draw_comfort_speed(canvas: Canvas, case: CaseConfig, points: ResultsGroup, swept: list[str]) -> None:
+    import matplotlib
+
+    from ..comfort import COMFORT_SCALE
+
+    x, x_label = _axis_values(points, swept[0])
+    groups = _series_groups(points, swept)
+    fig, (ax, ladder) = canvas.figure(1, 2, size=(11.0, 6.5), gridspec_kw={"width_ratios": [4.2, 1.5]})
+    series = [
+        ("a_v", "a_v total value", "black", "o", "-"),
+        ("a_wy", "a_wy lateral (W_d)", "tab:blue", "s", "--"),
+        ("a_wz", "a_wz vertical (W_k)", "tab:red", "^", "-."),
+    ]
+    top = 0.0
+    for j, (text, rows) in enumerate(groups):
+        for name, series_label, colour, marker, ls in series:
+            if name not in points:
+                continue
+            v = np.asarray(points[name], dtype=float)
+            top = max(top, float(np.nanmax(v)) if np.any(np.isfinite(v)) else 0.0)
+            lab = series_label + (f", {text}" if text else "")
+            ax.plot(
+                x[rows],
+                v[rows],
+                color=colour if len(groups) == 1 else f"C{j}",
+                marker=marker,
+                ls=ls,
+                lw=1.6,
+                ms=6,
+                label=lab,
+            )
+    crits = [k for k in CRITERIA if k in points]
+    if crits and "a_v" in points:
+        accident = np.zeros(x.size, dtype=bool)
+        for k in crits:
+            accident |= np.asarray(points[k], dtype=bool)
+        if np.any(accident):
+            ax.plot(
+                x[accident],
+                np.asarray(points["a_v"], dtype=float)[accident],
+                ls="none",
+                marker="o",
+                ms=16,
+                mfc="none",
+                mec="tab:red",
+                mew=2,
+                label="run with a safety accident (any criterion; cw show lists them)",
+            )
+    edges = sorted({e for _, lo, hi in COMFORT_SCALE for e in (lo, hi) if e is not None})
+    top = max(top * 1.2, 0.7)
+    nxt = [e for e in edges if e > top / 1.2 * 1.02]
+    if nxt and nxt[0] < top * 1.25:
+        top = max(top, nxt[0] * 1.05)
+    shown = [e for e in edges if e < top]
+    for e in shown:
+        ax.axhline(e, color="0.45", lw=0.8, ls=":", zorder=0)
+    if shown:
+        ax.plot(
+            [], [], color="0.45", lw=0.8, ls=":", label="ISO 2631-1 comfort range limits (right)"
+        )
+    ax.set_ylim(0.0, top)
+    ax.set_xlabel(x_label)
+    ax.set_ylabel(
+        axis_label("frequency-weighted r.m.s. acceleration", points.units.get("a_v", "m/s^2"))
+    )
+    ux = np.unique(x)
+    if ux.size <= 15:
+        ax.set_xticks(ux)
+    legend(ax, loc="lower center", bbox_to_anchor=(0.5, 1.0), ncols=2, frameon=False, fontsize=8.5)
+
+    # the ISO 2631-1 comfort scale: overlapping ranges drawn side by side on the same y scale
+    cmap = matplotlib.colormaps["RdYlGn_r"]
+    n = len(COMFORT_SCALE)
+    names = []
+    for i, (name, lo, hi) in enumerate(COMFORT_SCALE):
+        lo_v = 0.0 if lo is None else lo
+        hi_v = top * 10 if hi is None else hi
+        colour = cmap(0.08 + 0.84 * i / max(n - 1, 1))
+        ladder.bar(
+            i,
+            hi_v - lo_v,
+            bottom=lo_v,
+            width=0.78,
+            color=colour,
+            alpha=0.8,
+            edgecolor="0.25",
+            lw=0.6,
+        )
+        rng = f"< {hi:g}" if lo is None else (f"\u2265 {lo:g}" if hi is None else f"{lo:g}-{hi:g}")
+        names.append(f"{name}\n({rng})")
+    ladder.set_xticks(range(n), names, rotation=90, fontsize=8)
+    ladder.set_xlim(-0.6, n - 0.4)
+    ladder.grid(False, axis="x")
+    ladder.set_ylim(0.0, top)
+    ladder.set_yticks(shown, [f"{e:g}" for e in shown])
+    ladder.yaxis.tick_right()
+    ladder.yaxis.set_label_position("right")
+    ladder.grid(True, axis="y", color="0.45", ls=":", alpha=1.0, lw=0.8)
+    ladder.set_ylabel(axis_label("a_v", points.units.get("a_v", "m/s^2")))
+    ladder.set_title("ISO 2631-1 comfort scale\n(Annex C; the ranges overlap)", fontsize=9)
+
+    start = case.comfort.start_distance
+    end = case.comfort.end_distance
+    if end is None:
+        window = f"comfort window from {num(start, 4)} m to the end of the run"
+    else:
+        window = f"comfort window {num(start, 4)}-{num(end, 4)} m"
+    k = f"k_y {num(case.comfort.k_y)}, k_z {num(case.comfort.k_z)}"
+    summary = case_summary(case, skip=tuple(swept), extra=tuple(b for b in (window, k) if b))
+    canvas.save(
+        fig,
+        "comfort_speed.png",
+        f"Ride comfort at the driver's seat against {path_label(swept[0])}",
+        summary,
+    )
+
+
+
+def draw_fragility(canvas: Canvas, data: ResultsFile, case: CaseConfig | None = None) -> None:
+    """The figure of a fragility sweep: ``fragility.png``, one panel per criterion, the
+    accident probability [-] against the wind speed [m/s] with its Clopper-Pearson intervals
+    and the fitted lognormal curve, one colour per vehicle speed [km/h].
+
+    Parameters
+    ----------
+    canvas : Canvas
+        Where the figure goes.
+    data : ResultsFile
+        The sweep file (``/fragility`` and ``/fragility/<criterion>``).
+    case : CaseConfig, optional
+        Its validated config (not needed: the file's ``/fragility`` attributes hold the
+        criteria, the confidence level and the realisations).
+    """
+    from scipy.stats import norm
+
+    g = data.groups["fragility"]
+    criteria = [str(c) for c in np.atleast_1d(g.attrs["criteria"])]
+    speeds = g["vehicle_speed_kmh"]
+    wind = g["wind"]
+    unit = g.units.get("wind", "")
+    conf = float(g.attrs["confidence"])
+    n = int(g.attrs["realisations"])
+    path = str(g.attrs["wind_path"])
+    tables = {c: data.groups[f"fragility/{c}"] for c in criteria}
+    fig, axes = canvas.figure(1, len(criteria), size=(5.2 * len(criteria), 4.4), squeeze=False)
+    ww = np.linspace(max(1e-3, 0.5 * wind.min()), 1.15 * wind.max(), 300)
+    for ax, c in zip(axes[0], criteria, strict=True):
+        d = tables[c]
+        for a, v in enumerate(speeds):
+            color = f"C{a}"
+            p = d["probability"][a]
+            ax.errorbar(wind, p, yerr=[p - d["ci_low"][a], d["ci_high"][a] - p], fmt="o", ms=4, color=color,
+                        capsize=3, label=f"{v:.0f} km/h")
+            if np.isfinite(d["median"][a]):
+                ax.plot(ww, norm.cdf(np.log(ww / d["median"][a]) / d["beta"][a]), "-", color=color, lw=1.2)
+        ax.set_ylim(-0.03, 1.03)
+        ax.set_xlabel(axis_label(path, unit))
+        ax.set_ylabel(axis_label(f"probability of {c.replace('_', ' ')}", "1"))
+        legend(ax, loc="upper left", fontsize=8)
+    canvas.save(fig, "fragility.png", "Accident fragility against the wind speed",
+                f"markers: {n} realisations per point with {100 * conf:.0f} % Clopper-Pearson intervals; "
+                "lines: maximum-likelihood lognormal fragility curves")
+
+
+__all__ = ["draw_critical", "draw_fragility", "draw_grid"]

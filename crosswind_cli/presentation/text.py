@@ -1,0 +1,64 @@
+"""One-run summaries for the command line (``cw run``): the verdicts in the window, how the run
+ended, and for a crossing or the bridge alone the bridge's midspan response."""
+
+from __future__ import annotations
+
+import numpy as np
+
+from ..config.models import CaseConfig
+from ..constants import CRITERIA
+from ..simulation import RunResult
+
+
+def bridge_summary(result: RunResult) -> list[str]:
+    """Lines on the bridge's response: the r.m.s. midspan response of the bridge alone, the
+    peaks and the vehicle-bridge iterations of a crossing."""
+    b = result.bridge
+    if b is None:
+        return []
+    if result.vehicle is None:
+        rms = b.rms()
+        return [f"bridge alone, {b.t[-1]:g} s: r.m.s. midspan lateral {rms['midspan_lateral']:.4g} m, "
+                f"vertical {rms['midspan_vertical']:.4g} m, torsion {rms['midspan_torsion']:.4g} rad"]
+    lines = []
+    on = result.history["t"][result.history["vehicle_on_deck"]]
+    if on.size:
+        lines.append(f"on the deck {on[0]:.3f}-{on[-1]:.3f} s; vehicle-bridge iterations per step: "
+                     f"mean {result.iterations.mean():.2f}, max {int(result.iterations.max())}")
+    lines.append(f"midspan: max|lateral| {np.max(np.abs(b.midspan_lateral)):.4g} m, "
+                 f"max|vertical| {np.max(np.abs(b.midspan_vertical)):.4g} m, "
+                 f"max|torsion| {np.max(np.abs(b.midspan_torsion)):.4g} rad")
+    return lines
+
+
+STATUS_TEXT = {
+    "rolled_over": "the vehicle rolled over (past the tipping angle); the run ends there",
+    "left_lane": "the vehicle left its lane",
+}
+"""What a run's end status means, for the statuses that still give verdicts."""
+
+
+def run_summary(result: RunResult, case: CaseConfig) -> str:
+    """The lines ``cw run`` prints after writing a run: the bridge's response, then the
+    vehicle's metrics in the window, its status and the criteria that failed."""
+    lines = bridge_summary(result)
+    if result.vehicle is None:
+        return "\n".join(lines)
+    m = result.metrics
+    if m.status == "lost_before_window":
+        lines.append(f"status lost_before_window: the vehicle left its lane (or rolled over) at t = {m.time_lost:.3f} s, "
+                     "before the assessment window; no verdict (they would not measure the gust or the tower)")
+        return "\n".join(lines)
+    lines.append(
+        f"window {result.window[0]:g}-{result.window[1]:g} s: max|LTR_v| {m.max_abs_ltr_v:.3f}, "
+        f"max|LTR_f| {m.max_abs_ltr_f:.3f}, max|LTR_r| {m.max_abs_ltr_r:.3f}, "
+        f"course deviation {m.max_lateral:.3f} m ({case.assessment.deviation_reference.replace('_', ' ')}), "
+        f"lane offset {m.max_lane_offset:.3f} m, max|yaw| {m.max_abs_yaw:.4f} rad")
+    if m.status != "ok":
+        lines.append(f"status {m.status}: {STATUS_TEXT[m.status]} at t = {m.time_lost:.3f} s")
+    verdicts = [c for c in CRITERIA if m.failed(c)]
+    lines.append("accidents: " + (", ".join(verdicts) if verdicts else "none"))
+    return "\n".join(lines)
+
+
+__all__ = ["STATUS_TEXT", "bridge_summary", "run_summary"]
