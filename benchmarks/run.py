@@ -1,7 +1,9 @@
 """`make bench`: speed figures of cw (a benchmark, not a test).
 
 Prints:
-* microseconds per RK4 step of the vehicle kernel (warm, 100 000 steps);
+* microseconds per RK4 step of the vehicle kernel (warm, 100 000 steps), of the minimal lorry
+  (``benchmarks/minimal_lorry.py``, the floor) in the same process and their ratio, the
+  interpreted kernel's, and the reference counts left in the compiled step;
 * first-run compile time of the kernels (empty numba cache) and warm start-up of `cw`;
 * warm wall time of `cw sweep configs/ground.yaml` (the Figure 4.30 study) and of the demo
   (`cw sweep configs/tower.yaml`) on all cores;
@@ -9,7 +11,9 @@ Prints:
   OpenSeesPy's transient analysis of the exported model per step (where it installs);
 * the coupled crossing: one full crossing at 60 km/h and the Figure 6.36 sweep;
 * HPC: the speed-up from 1 to 2 jobs on a 100-point sweep and 1000 tower-passage
-  realisations by the practical method.
+  realisations by the practical method;
+* the turbulent wind field: 2.4 km x 150 s by both methods, and the default method's seconds
+  and peak traced memory (tracemalloc) at 0.5, 1, 2 and 4 km.
 """
 
 from __future__ import annotations
@@ -26,22 +30,46 @@ ROOT = Path(__file__).resolve().parents[1]
 CW = [sys.executable, "-m", "crosswind_cli.cli.app"]
 
 
-def kernel_us_per_step() -> float:
+def kernel_us_per_step(rounds: int = 5, n: int = 100_000) -> tuple[float, float, float]:
+    """Microseconds per RK4 step of the vehicle kernel and of the minimal lorry
+    (``benchmarks/minimal_lorry.py``, the floor) on the same lorry: plane road, driver on,
+    dt = 1 ms, ``n`` steps each, warm, alternating ``rounds`` times in this process (the
+    order flips each round).
+
+    Returns
+    -------
+    kernel, minimal : float
+        Median microseconds per step.
+    ratio : float
+        Median over the rounds of kernel / minimal.
+    """
+    import statistics
+
+    from minimal_lorry import integrate_minimal
+
     from crosswind_cli.config.models import CaseConfig
     from crosswind_cli.vehicle.kernel import integrate_vehicle
     from crosswind_cli.vehicle.simulate import prepare
 
     case = CaseConfig.model_validate({"road": {"kind": "plane"}, "driver": {"enabled": True}})
-    p, rz, rg, wind, s0 = prepare(case, case.seed)
-    args = (s0, p, rz, rg, wind.field_u, wind.field_w, wind.field_geom)
-    integrate_vehicle(*args, 1000, 0.001)  # warm
-    n = 100_000
-    best = float("inf")
-    for _ in range(3):
-        t0 = time.perf_counter()
-        integrate_vehicle(*args, n, 0.001)
-        best = min(best, time.perf_counter() - t0)
-    return best / n * 1e6
+    p, rz, _, wind, s0 = prepare(case, case.seed)
+
+    def kernel():
+        integrate_vehicle(s0, p, rz, wind.field_u, wind.field_w, n, 0.001)
+
+    def minimal():
+        integrate_minimal(s0, p, n, 0.001)
+
+    integrate_vehicle(s0, p, rz, wind.field_u, wind.field_w, 1000, 0.001)  # warm
+    integrate_minimal(s0, p, 1000, 0.001)
+    times: dict = {kernel: [], minimal: []}
+    for r in range(rounds):
+        for f in (kernel, minimal) if r % 2 == 0 else (minimal, kernel):
+            t0 = time.perf_counter()
+            f()
+            times[f].append((time.perf_counter() - t0) / n * 1e6)
+    ratio = statistics.median(k / m for k, m in zip(times[kernel], times[minimal], strict=True))
+    return statistics.median(times[kernel]), statistics.median(times[minimal]), ratio
 
 
 INTERPRETED = r"""
@@ -52,9 +80,41 @@ from crosswind_cli.vehicle.simulate import prepare
 case = CaseConfig.model_validate({"road": {"kind": "plane", "length": 128.0}, "driver": {"enabled": True}})
 p, rz, rg, wind, s0 = prepare(case, case.seed)
 t0 = time.perf_counter()
-integrate_vehicle(s0, p, rz, rg, wind.field_u, wind.field_w, wind.field_geom, 400, 0.001)
+integrate_vehicle(s0, p, rz, wind.field_u, wind.field_w, 400, 0.001)
 print((time.perf_counter() - t0) / 400 * 1e6)
 """
+
+REFERENCE_COUNTS = r"""
+import re
+from crosswind_cli.config.models import CaseConfig
+from crosswind_cli.vehicle import kernel as K
+from crosswind_cli.vehicle.simulate import prepare
+case = CaseConfig.model_validate({"road": {"kind": "plane", "length": 128.0}, "driver": {"enabled": True}})
+p, rz, rg, wind, s0 = prepare(case, case.seed)
+K.integrate_vehicle(s0, p, rz, wind.field_u, wind.field_w, 10, 0.001)
+ir = "".join(K.integrate_vehicle.inspect_llvm().values())
+functions = {}
+for f in ir.split("\ndefine ")[1:]:
+    name = re.search(r"@\"?([\w.$]+)", f).group(1)
+    if not name.startswith("_ZN7cpython"):
+        functions[name] = f
+for name in ("vehicle_rhs", "_steer", "end_state", "rk4_steps"):
+    found = [f for n, f in functions.items() if f"kernel{len(name)}{name}B" in n]
+    assert found, name
+    print(name, sum(f.count("@NRT_incref(") for f in found), sum(f.count("@NRT_decref(") for f in found))
+"""
+
+
+def kernel_reference_counts() -> dict[str, tuple[int, int]]:
+    """NRT_incref and NRT_decref calls left in the LLVM IR of the vehicle step's functions,
+    compiled afresh (numba shows no IR of cached code): the time loop ``rk4_steps`` counts its
+    own arguments once per call; the functions it calls per stage should count none."""
+    with tempfile.TemporaryDirectory() as cache:
+        env = dict(os.environ, NUMBA_CACHE_DIR=cache)
+        out = subprocess.run([sys.executable, "-c", REFERENCE_COUNTS], check=True, capture_output=True, text=True,
+                             env=env)
+    rows = (line.split() for line in out.stdout.splitlines() if line.strip())
+    return {name: (int(inc), int(dec)) for name, inc, dec in rows}
 
 
 def interpreted_us_per_step() -> float:
@@ -63,8 +123,32 @@ def interpreted_us_per_step() -> float:
     return float(out.stdout.strip())
 
 
-def wind_field_seconds() -> float:
-    """The 2.4 km line at 5 m spacing over 150 s at 0.05 s, u and w (thesis 4.3.1)."""
+def wind_field_seconds(method: str = "recursive", length: float = 2400.0) -> float:
+    """The line of ``length`` [m] (2.4 km: 481 points) at 5 m spacing over 150 s at 0.05 s, u
+    and w, by ``wind.turbulence.method`` (thesis 4.3.1); the best of 3 runs of the recursive
+    method, one run of the (slow) double-indexed one."""
+    import numpy as np
+
+    from crosswind_cli.config.models import TurbulenceConfig
+    from crosswind_cli.wind.turbulence import generate_field
+
+    cfg = TurbulenceConfig(height=10.0, spacing=5.0, time_step=0.05, method=method)
+    generate_field(cfg, 10.0, 50.0, 10.0, np.random.default_rng(0), np.random.default_rng(1))  # warm
+    best = float("inf")
+    for _ in range(3 if method == "recursive" else 1):
+        t0 = time.perf_counter()
+        generate_field(cfg, 10.0, length, 150.0, np.random.default_rng(0), np.random.default_rng(1))
+        best = min(best, time.perf_counter() - t0)
+    return best
+
+
+def wind_field_scaling(lengths_km: tuple[float, ...] = (0.5, 1.0, 2.0, 4.0)) -> list[tuple[float, int, float, float]]:
+    """(length [km], points, seconds, peak memory [MB]) of the default (recursive) field at 5 m
+    over 150 s at 0.05 s, u and w. Seconds: best of 5 without tracing; peak memory: the peak of
+    the allocations tracemalloc sees during one generation (numpy's arrays; not scipy.fft's
+    internal scratch)."""
+    import tracemalloc
+
     import numpy as np
 
     from crosswind_cli.config.models import TurbulenceConfig
@@ -72,9 +156,22 @@ def wind_field_seconds() -> float:
 
     cfg = TurbulenceConfig(height=10.0, spacing=5.0, time_step=0.05)
     generate_field(cfg, 10.0, 50.0, 10.0, np.random.default_rng(0), np.random.default_rng(1))  # warm
-    t0 = time.perf_counter()
-    generate_field(cfg, 10.0, 2400.0, 150.0, np.random.default_rng(0), np.random.default_rng(1))
-    return time.perf_counter() - t0
+    rows = []
+    for km in lengths_km:
+        best = float("inf")
+        for _ in range(5):
+            t0 = time.perf_counter()
+            fld = generate_field(cfg, 10.0, km * 1000.0, 150.0, np.random.default_rng(0), np.random.default_rng(1))
+            best = min(best, time.perf_counter() - t0)
+        n_points = fld.u.shape[0]
+        del fld
+        tracemalloc.start()
+        fld = generate_field(cfg, 10.0, km * 1000.0, 150.0, np.random.default_rng(0), np.random.default_rng(1))
+        peak = tracemalloc.get_traced_memory()[1]
+        tracemalloc.stop()
+        del fld
+        rows.append((km, n_points, best, peak / 1e6))
+    return rows
 
 
 def modal_newmark_us_per_step(n_modes: int = 50) -> float:
@@ -240,8 +337,16 @@ def main() -> None:
         warm = timed(run_cmd, env)
     print(f"first run with an empty numba cache (compile + run): {cold:.1f} s; same run warm: {warm:.2f} s")
     print(f"warm start-up of `cw version`: {timed(CW + ['version']):.2f} s")
-    print(f"vehicle kernel: {kernel_us_per_step():.2f} us per RK4 step (plane road, driver on); "
-          f"the same loop interpreted (NUMBA_DISABLE_JIT=1): {interpreted_us_per_step():.0f} us per step")
+    kernel, minimal, ratio = kernel_us_per_step()
+    interpreted = interpreted_us_per_step()
+    print(f"vehicle kernel: {kernel:.2f} us per RK4 step (plane road, driver on); the minimal lorry "
+          f"(benchmarks/minimal_lorry.py) {minimal:.2f} us, kernel/minimal {ratio:.2f} (medians of 5 alternating "
+          f"runs of 100 000 steps); the same loop interpreted (NUMBA_DISABLE_JIT=1): {interpreted:.0f} us per step, "
+          f"{interpreted / kernel:.0f} x the kernel")
+    counts = kernel_reference_counts()
+    print("reference counts left in the compiled step (NRT_incref/NRT_decref calls in the LLVM IR): "
+          + ", ".join(f"{name} {inc}/{dec}" for name, (inc, dec) in counts.items())
+          + " (rk4_steps: its arguments, once per call of the time loop)")
     with tempfile.TemporaryDirectory() as out:
         cmd = CW + ["sweep", "configs/ground.yaml", "-o", str(Path(out) / "g.h5"), "--no-progress"]
         timed(cmd)  # warm the cache
@@ -286,7 +391,12 @@ def main() -> None:
         frag = timed(cmd)
     print(f"1000 tower-passage realisations by the practical method (`cw sweep` fragility, all cores), warm: "
           f"{frag:.1f} s")
-    print(f"wind field, 2.4 km at 5 m (481 points) x 150 s at 0.05 s, u and w: {wind_field_seconds():.1f} s")
+    print(f"wind field, 2.4 km at 5 m (481 points) x 150 s at 0.05 s, u and w: {wind_field_seconds():.2f} s "
+          f"(the thesis's double-indexed method, wind.turbulence.method: double_indexed: "
+          f"{wind_field_seconds('double_indexed'):.1f} s)")
+    scaling = ", ".join(f"{km:g} km ({n} points) {sec:.3f} s / {mb:.0f} MB" for km, n, sec, mb in wind_field_scaling())
+    print(f"wind field (recursive) at 5 m x 150 s at 0.05 s, u and w, seconds / peak traced memory (tracemalloc): "
+          f"{scaling}")
     with tempfile.TemporaryDirectory() as out:
         cmd = CW + ["sweep", "configs/comfort_ground.yaml", "-o", str(Path(out) / "c.h5"), "--no-progress"]
         comfort = timed(cmd)

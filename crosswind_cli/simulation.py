@@ -11,15 +11,17 @@ Every caller (the command line, the sweeps, the studies, a notebook through
 from __future__ import annotations
 
 from dataclasses import dataclass
-from typing import Any
+from typing import TYPE_CHECKING, Any
 
 import numpy as np
 
 from .assessment.ride import ComfortResult
 from .assessment.safety import SafetyMetrics
-from .bridge.buffeting import BridgeRun
 from .config.models import CaseConfig
 from .vehicle.simulate import HISTORY_UNITS, VehicleRun, simulate_ground
+
+if TYPE_CHECKING:  # the bridge's modules load only for a case with a bridge
+    from .bridge.buffeting import BridgeRun
 
 
 @dataclass

@@ -18,7 +18,7 @@ config:
     from_side: right
     mean_speed: 10.0
     gust: null
-    turbulence: {length: 1720.0, duration: 306.0}
+    turbulence: {method: double_indexed, length: 1720.0, duration: 306.0}
   aerodynamics: {vehicle: ground, vehicle_on_deck: deck}
   bridge:
     model: {kind: cable_stayed}

@@ -18,7 +18,7 @@ config:
     from_side: right
     mean_speed: 10.0
     gust: null
-    turbulence: {height: 3.0, roughness_length: 0.05, coherence_decay: 7.0, spacing: 5.0, time_step: 0.05,
+    turbulence: {method: double_indexed, height: 3.0, roughness_length: 0.05, coherence_decay: 7.0, spacing: 5.0, time_step: 0.05,
                  length: 2400.0, duration: 430.0}
   assessment: {window: all}
   comfort: {enabled: true, start_distance: 1000.0, end_distance: 2376.0}

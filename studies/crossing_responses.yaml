@@ -17,7 +17,7 @@ config:
   vehicle: {source: two_axle_lorry, speed: 60 km/h}
   driver: {enabled: true, lambda1: 0.2, lambda2: 0.7, reaction_time: 0.25}
   road: {kind: plane, roughness_class: B, length: 2048.0}
-  wind: {from_side: right, mean_speed: 10.0, gust: null, turbulence: {}}
+  wind: {from_side: right, mean_speed: 10.0, gust: null, turbulence: {method: double_indexed}}
   aerodynamics: {vehicle: ground, vehicle_on_deck: deck}
   bridge:
     model: {kind: cable_stayed}

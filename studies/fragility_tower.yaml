@@ -19,7 +19,7 @@ config:
     mean_speed: 15.0
     ramp_time: 3.0
     gust: null
-    turbulence: {}
+    turbulence: {method: double_indexed}
   aerodynamics: {vehicle: deck}
   towers:
     positions: [250.0]

@@ -312,7 +312,7 @@ def pack_towers(positions, width: float, head_offset: float, shielding, varying:
     return block
 
 
-@njit(cache=True, error_model="numpy")
+@njit(cache=True, inline="always", error_model="numpy")
 def _component(p, base, z):
     value = p[base]
     for j in range(int(p[base + 1])):
@@ -323,10 +323,73 @@ def _component(p, base, z):
     return value
 
 
-@njit(cache=True, error_model="numpy")
+@njit(cache=True, inline="always", error_model="numpy")
 def _ratio(p, t0, i, z, a):
     base = t0 + T_TABLE + 2 * i * (2 + 3 * MAX_PEAKS)
     return _component(p, base, z) + a * _component(p, base + 2 + 3 * MAX_PEAKS, z)
+
+
+@njit(cache=True, inline="always", error_model="numpy")
+def tower_position(p, t0, X, alpha_deg):
+    """Where the vehicle is relative to the nearest tower, from the tower block at p[t0:].
+
+    Parameters
+    ----------
+    p : numpy.ndarray
+        The kernel's parameter array.
+    t0 : int
+        Index of the tower block in ``p`` (layout.P_TOWERS).
+    X : float
+        Road position of the vehicle's cg [m].
+    alpha_deg : float
+        Relative yaw angle alpha_w [deg].
+
+    Returns
+    -------
+    z_vt : float
+        The head's distance past the downstream boundary of the tower whose centre is nearest
+        the cg, X + head offset - (tower centre + B_T / 2) [m] (8.4); NaN without towers.
+    shielded : bool
+        Whether the ratios apply: towers, switched on, z_vt within the data's range.
+    alpha : float
+        alpha_w clamped to the block's yaw range [deg].
+
+    Notes
+    -----
+    The block is read on every path (numba's reference counting of an inlined array is
+    pruned only then, see ``vehicle.kernel``); :func:`tower_ratios` gives the ratios.
+    """
+    n = int(p[t0 + T_COUNT])
+    best = 0
+    for k in range(1, n):
+        if abs(X - p[t0 + T_X + k]) < abs(X - p[t0 + T_X + best]):
+            best = k
+    z = X + p[t0 + T_HEAD] - (p[t0 + T_X + best] + 0.5 * p[t0 + T_WIDTH])
+    off = p[t0 + T_ON] <= 0.0 or z < p[t0 + T_ZLO] or z > p[t0 + T_ZHI]
+    a = min(max(alpha_deg, p[t0 + T_YLO]), p[t0 + T_YHI])
+    if n == 0:
+        z = math.nan
+    return z, n > 0 and not off, a
+
+
+@njit(cache=True, inline="always", error_model="numpy")
+def tower_ratios(p, t0, z, a):
+    """SR_S, SR_L, SR_P, SR_Y, SR_R at z_vt = ``z`` [m] and the clamped yaw ``a`` [deg]:
+    SR_i = SR_i0(z) + SR_i1(z) a (8.7, 8.8) from the tower block at p[t0:]."""
+    sr_s = sr_l = sr_p = sr_y = sr_r = 1.0
+    for i in range(5):  # one copy of the ratio's code (compile time), in the kernel's order of NAMES
+        r = _ratio(p, t0, i, z, a)
+        if i == 0:
+            sr_s = r
+        elif i == 1:
+            sr_l = r
+        elif i == 2:
+            sr_p = r
+        elif i == 3:
+            sr_y = r
+        else:
+            sr_r = r
+    return sr_s, sr_l, sr_p, sr_y, sr_r
 
 
 @njit(cache=True, error_model="numpy")
@@ -337,7 +400,8 @@ def tower_shielding(p, t0, X, alpha_deg):
 
     z_vt = X + head offset - (tower centre + B_T / 2), the head's distance past the
     downstream boundary of the tower whose centre is nearest the cg; SR_i = SR_i0(z_vt) +
-    SR_i1(z_vt) alpha_w (8.7, 8.8) with alpha_w clamped to the block's yaw range.
+    SR_i1(z_vt) alpha_w (8.7, 8.8) with alpha_w clamped to the block's yaw range. The
+    vehicle kernel calls its two parts, :func:`tower_position` and :func:`tower_ratios`.
 
     Parameters
     ----------
@@ -359,19 +423,11 @@ def tower_shielding(p, t0, X, alpha_deg):
     ----------
     Thesis 8.4.1 (z_vt, equation 8.4) and 8.4.2, equations 8.5, 8.7 and 8.8.
     """
-    n = int(p[t0 + T_COUNT])
-    if n == 0:
-        return math.nan, 1.0, 1.0, 1.0, 1.0, 1.0
-    best = 0
-    for k in range(1, n):
-        if abs(X - p[t0 + T_X + k]) < abs(X - p[t0 + T_X + best]):
-            best = k
-    z = X + p[t0 + T_HEAD] - (p[t0 + T_X + best] + 0.5 * p[t0 + T_WIDTH])
-    if p[t0 + T_ON] <= 0.0 or z < p[t0 + T_ZLO] or z > p[t0 + T_ZHI]:
-        return z, 1.0, 1.0, 1.0, 1.0, 1.0
-    a = min(max(alpha_deg, p[t0 + T_YLO]), p[t0 + T_YHI])
-    return (z, _ratio(p, t0, 0, z, a), _ratio(p, t0, 1, z, a), _ratio(p, t0, 2, z, a), _ratio(p, t0, 3, z, a),
-            _ratio(p, t0, 4, z, a))
+    z, shielded, a = tower_position(p, t0, X, alpha_deg)
+    sr = (1.0, 1.0, 1.0, 1.0, 1.0)
+    if shielded:
+        sr = tower_ratios(p, t0, z, a)
+    return z, sr[0], sr[1], sr[2], sr[3], sr[4]
 
 
 # --------------------------------------------------------------------------------------

@@ -10,8 +10,6 @@ modal system (diagonal matrices) and the full finite-element system (verificatio
 from __future__ import annotations
 
 import numpy as np
-import scipy.linalg
-import scipy.sparse
 from numba import njit
 
 
@@ -233,6 +231,8 @@ def newmark_kernel(M, C, lu, piv, P, dt, u0, v0, a0, beta, gamma, E, al, be):
 
 
 def _dense(a) -> np.ndarray:
+    import scipy.sparse  # loaded when a full FE system is integrated, not with the package
+
     if scipy.sparse.issparse(a):
         a = a.toarray()
     return np.ascontiguousarray(np.asarray(a, dtype=np.float64))
@@ -286,6 +286,8 @@ def newmark(M, C, K, P, dt, u0, v0, beta: float = 0.25, gamma: float = 0.5):
     v0 = np.asarray(v0, dtype=np.float64).reshape(n)
     a0 = np.linalg.solve(Md, P[0] - Cd @ v0 - Kd @ u0)
     k_eff = Kd + Md / (beta * dt * dt) + gamma * Cd / (beta * dt)
+    import scipy.linalg
+
     lu, piv = scipy.linalg.lu_factor(k_eff)
     no_lags = np.zeros((0, n, n))
     return newmark_kernel(Md, Cd, lu, piv.astype(np.int64), P, float(dt), u0, v0, a0, float(beta), float(gamma),

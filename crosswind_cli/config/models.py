@@ -313,8 +313,10 @@ class LumleyPanofskySpectrum(StrictModel):
 
 
 class TurbulenceConfig(StrictModel):
-    """Stationary Gaussian turbulence along the road by the spectral representation with
-    double-indexed frequencies (thesis 4.3.1, equations 4.29 to 4.33)."""
+    """Stationary Gaussian turbulence along the road by the spectral representation with the
+    closed-form triangular coherence factor (thesis 4.3.1, equations 4.29 to 4.33): by its
+    AR(1) recursion with single-indexed frequencies (default) or with the thesis's
+    double-indexed frequencies."""
 
     height: float = Field(
         3.0, gt=0.1, le=300, description="Height z at which wind.mean_speed holds and the spectra are evaluated [m]."
@@ -339,6 +341,13 @@ class TurbulenceConfig(StrictModel):
     spectrum_u: KaimalSpectrum = Field(default_factory=KaimalSpectrum, description="Spectrum of u, tag 'kind' [-].")
     spectrum_w: LumleyPanofskySpectrum | None = Field(
         default_factory=LumleyPanofskySpectrum, description="Spectrum of w, tag 'kind'; null for no vertical turbulence [-]."
+    )
+    method: Literal["recursive", "double_indexed"] = Field(
+        "recursive",
+        description="Simulation method [-] (4.3.1): 'recursive', single-indexed frequencies k d_omega with the "
+        "triangular factor of 4.30 as its recursion along the road and random complex amplitudes, cost linear in "
+        "the number of points; 'double_indexed', the thesis's double-indexed frequencies (4.32) with random phases, "
+        "cost quadratic in the number of points. Both give the target cross-spectrum S(omega) C^|j-m| (4.29-4.31).",
     )
 
     @model_validator(mode="after")

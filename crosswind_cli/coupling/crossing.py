@@ -179,9 +179,10 @@ def simulate_crossing(case: CaseConfig, seed: int, base_dir=None, vehicle_acts_o
     deck_geom[L.D_SURFACE_DZ] = cr.surface_height
     deck_geom[L.D_DECK_AERO] = 1.0
     deck_geom[L.D_LENGTH] = length
+    p[L.P_DECK : L.P_DECK + L.N_DECK_GEOM] = deck_geom
 
     out, bridge, iterations, failed, end = integrate_crossing(
-        s0, p, road_z, road_geom, wind.field_u, wind.field_w, wind.field_geom, deck_geom,
+        s0, p, road_z, wind.field_u, wind.field_w, deck_geom,
         deck_x, phi, np.ascontiguousarray(system.Me), np.ascontiguousarray(system.Ce), lu, piv, system.E, al, be,
         q0, v0, a0, f_wind, np.ascontiguousarray(loads.nodal), float(t_w[0]), wind_dt,
         np.ascontiguousarray(r_seg), seg_len, j_min, 1.0 if cr.deck_influence and vehicle_acts_on_deck else 0.0,

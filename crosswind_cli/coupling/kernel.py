@@ -27,7 +27,7 @@ from ..bridge.newmark import (
     newmark_velocity_acceleration,
 )
 from ..bridge.shape_functions import hermite_cubic
-from ..vehicle.kernel import end_state, grid_cell, record_state, rk4_step
+from ..vehicle.kernel import end_state, grid_cell, record_state, rk4_steps
 from ..vehicle.layout import (
     D_LANE_Y,
     D_SURFACE_DZ,
@@ -35,7 +35,9 @@ from ..vehicle.layout import (
     END_COMPLETED,
     END_NON_FINITE,
     N_OUT,
+    N_RESULT,
     N_STATE,
+    N_SURFACE_COLS,
     N_WINDOW_COLS,
     O_DECK_FY,
     O_DECK_FZ,
@@ -268,7 +270,7 @@ def accept_iterate(new, guess, tol):
 
 
 @njit(cache=True, nogil=True, error_model="numpy")
-def integrate_crossing(s0, p, road_z, road_geom, wind_u, wind_w, wind_geom, deck_geom,
+def integrate_crossing(s0, p, road_z, wind_u, wind_w, deck_geom,
                        deck_x, phi, Me, Ce, lu, piv, E, al, be, q0, v0, a0,
                        f_wind, nodal_wind, wind_t0, wind_dt, r_seg, seg_len, j_min, influence_on,
                        phi_mid, reach, n_steps, dt, beta, gamma, tol, max_iter):
@@ -276,10 +278,11 @@ def integrate_crossing(s0, p, road_z, road_geom, wind_u, wind_w, wind_geom, deck
 
     Parameters
     ----------
-    s0, p, road_z, road_geom, wind_u, wind_w, wind_geom : ndarray
-        The vehicle's initial state, parameters, road and wind (``vehicle.kernel``).
+    s0, p, road_z, wind_u, wind_w : ndarray
+        The vehicle's initial state, parameters (with the deck's placement at
+        ``layout.P_DECK``), road and wind (``vehicle.kernel``).
     deck_geom : ndarray (layout.N_DECK_GEOM,)
-        The deck's placement on the road (layout.D_*).
+        The deck's placement on the road (layout.D_*), as in ``p``.
     deck_x : ndarray (n_deck,)
         Deck nodes' positions from the first [m], increasing.
     phi : ndarray (n_deck, 4, N)
@@ -330,7 +333,7 @@ def integrate_crossing(s0, p, road_z, road_geom, wind_u, wind_w, wind_geom, deck
     iterations = np.zeros(n_steps, dtype=np.int64)
     s = s0.copy()
     trial = np.empty(N_STATE)
-    k1 = np.empty(N_STATE)
+    k1 = np.zeros(N_RESULT)
     k2 = np.empty(N_STATE)
     k3 = np.empty(N_STATE)
     k4 = np.empty(N_STATE)
@@ -354,13 +357,13 @@ def integrate_crossing(s0, p, road_z, road_geom, wind_u, wind_w, wind_geom, deck
     wx = np.empty(max_win)
     win0_all = np.empty((max_win, N_WINDOW_COLS))
     win1_all = np.empty((max_win, N_WINDOW_COLS))
-    scratch_all = np.empty((max_win, N_WINDOW_COLS))
+    surface = np.zeros((max(max_win, 2), N_SURFACE_COLS))
     speed = p[P_SPEED]
-    none = np.empty(0)
 
     # t = 0: record the vehicle and the bridge
     lo, hi = 0, 0
-    record_state(0, dt, s, p, road_z, road_geom, wind_u, wind_w, wind_geom, wx[:0], win0_all[:0], deck_geom, out, k1)
+    start = np.int64(0)  # (not a literal 0, which numba would compile record_state for)
+    record_state(start, dt, s, p, road_z, wind_u, wind_w, wx, win0_all, start, surface, out, k1)
     for c in range(3):
         acc = 0.0
         for r in range(n_modes):
@@ -383,7 +386,6 @@ def integrate_crossing(s0, p, road_z, road_geom, wind_u, wind_w, wind_geom, deck
         wxs = wx[:nw]
         win0 = win0_all[:nw]
         win1 = win1_all[:nw]
-        scratch = scratch_all[:nw]
         deck_window(deck_x, phi, q, v, lo, hi, wxs, win0)
         # wind loads at t_n+1, with the vehicle's influence around its position then
         _interp_rows(f_wind, wind_t0, wind_dt, t1, fw)
@@ -406,12 +408,11 @@ def integrate_crossing(s0, p, road_z, road_geom, wind_u, wind_w, wind_geom, deck
             deck_window(deck_x, phi, guess, vn, lo, hi, wxs, win1)
             for j in range(N_STATE):
                 trial[j] = s[j]
-            rk4_step(n, dt, trial, p, road_z, road_geom, wind_u, wind_w, wind_geom, wxs, win0, win1, deck_geom, out,
-                     k1, k2, k3, k4, tmp, scratch, none)
+            rk4_steps(n, n + 1, dt, trial, p, road_z, wind_u, wind_w, wx, win0_all, win1_all, nw, surface, out,
+                      k1, k2, k3, k4, tmp)
             if end_state(trial, p) == END_NON_FINITE:
                 return out[: n + 1], bridge[: n + 1], iterations[:n], -1, END_NON_FINITE
-            record_state(n + 1, dt, trial, p, road_z, road_geom, wind_u, wind_w, wind_geom, wxs, win1, deck_geom,
-                         out, k1)
+            record_state(n + 1, dt, trial, p, road_z, wind_u, wind_w, wx, win1_all, nw, surface, out, k1)
             tyre_modal_forces(deck_x, phi, out[n + 1], deck_geom, buf, fv)
             for r in range(n_modes):
                 rhs[r] = base[r] + fv[r]

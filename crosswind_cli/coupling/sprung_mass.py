@@ -19,19 +19,20 @@ from __future__ import annotations
 import numpy as np
 from numba import njit
 
-from ..bridge.deck_surface import deck_surface
+from ..bridge.deck_surface import N_SURFACE_COLS, deck_surface
 from ..bridge.newmark import _lu_solve, newmark_history_load, newmark_velocity_acceleration
 from ..constants import GRAVITY
-from ..vehicle.kernel import _blend
+from ..vehicle.kernel import stage_window
 from ..vehicle.layout import N_WINDOW_COLS
 from .kernel import accept_iterate, deck_window, shape_values
 
 
 @njit(cache=True, error_model="numpy")
-def _contact(wx, win, x, z, zd, speed, k, c, mass):
+def _contact(win, n, x, z, zd, speed, k, c, mass):
     """Spring-damper force on the mass (upward, from its static position) and the total
-    downward force on the deck; zero deck motion off the deck."""
-    found, w, wxd, _, wt, _ = deck_surface(wx, win, x, 0.0, 0.0)
+    downward force on the deck; zero deck motion off the deck (``win``: the surface window
+    of n nodes)."""
+    found, w, wxd, _, wt, _ = deck_surface(win, n, x, 0.0, 0.0)
     if not found:
         w = 0.0
         wxd = 0.0
@@ -41,8 +42,8 @@ def _contact(wx, win, x, z, zd, speed, k, c, mass):
 
 
 @njit(cache=True, error_model="numpy")
-def _accel(wx, win, x, z, zd, speed, k, c, mass):
-    f, _ = _contact(wx, win, x, z, zd, speed, k, c, mass)
+def _accel(win, n, x, z, zd, speed, k, c, mass):
+    f, _ = _contact(win, n, x, z, zd, speed, k, c, mass)
     return f / mass
 
 
@@ -128,7 +129,7 @@ def cross_sprung_mass(deck_x, phi, Me, Ce, lu, piv, mass, stiffness, damping, sp
     wx = np.empty(n_deck)
     win0 = np.empty((n_deck, N_WINDOW_COLS))
     win1 = np.empty((n_deck, N_WINDOW_COLS))
-    win = np.empty((n_deck, N_WINDOW_COLS))
+    win = np.zeros((max(n_deck, 2), N_SURFACE_COLS))
     z = 0.0
     zd = 0.0
     f_prev = GRAVITY * mass
@@ -146,21 +147,21 @@ def cross_sprung_mass(deck_x, phi, Me, Ce, lu, piv, mass, stiffness, damping, sp
             newmark_velocity_acceleration(guess, q[n], v, a, dt, beta, gamma, vn, an)
             deck_window(deck_x, phi, guess, vn, 0, n_deck, wx, win1)
             # RK4 of the mass over the moving deck (linear in time between the step's ends)
-            _blend(win0, win1, 0.0, win)
+            stage_window(wx, win0, win1, n_deck, 0.0, win)
             k1z = zd
-            k1v = _accel(wx, win, x0, z, zd, speed, stiffness, damping, mass)
-            _blend(win0, win1, 0.5, win)
+            k1v = _accel(win, n_deck, x0, z, zd, speed, stiffness, damping, mass)
+            stage_window(wx, win0, win1, n_deck, 0.5, win)
             xm = x0 + 0.5 * speed * dt
             k2z = zd + 0.5 * dt * k1v
-            k2v = _accel(wx, win, xm, z + 0.5 * dt * k1z, k2z, speed, stiffness, damping, mass)
+            k2v = _accel(win, n_deck, xm, z + 0.5 * dt * k1z, k2z, speed, stiffness, damping, mass)
             k3z = zd + 0.5 * dt * k2v
-            k3v = _accel(wx, win, xm, z + 0.5 * dt * k2z, k3z, speed, stiffness, damping, mass)
-            _blend(win0, win1, 1.0, win)
+            k3v = _accel(win, n_deck, xm, z + 0.5 * dt * k2z, k3z, speed, stiffness, damping, mass)
+            stage_window(wx, win0, win1, n_deck, 1.0, win)
             k4z = zd + dt * k3v
-            k4v = _accel(wx, win, x1, z + dt * k3z, k4z, speed, stiffness, damping, mass)
+            k4v = _accel(win, n_deck, x1, z + dt * k3z, k4z, speed, stiffness, damping, mass)
             z1 = z + dt / 6.0 * (k1z + 2.0 * k2z + 2.0 * k3z + k4z)
             zd1 = zd + dt / 6.0 * (k1v + 2.0 * k2v + 2.0 * k3v + k4v)
-            _, f1 = _contact(wx, win, x1, z1, zd1, speed, stiffness, damping, mass)
+            _, f1 = _contact(win, n_deck, x1, z1, zd1, speed, stiffness, damping, mass)
             _solve_with_contact(lu, piv, base, deck_x, phi, x1, f1, buf, rhs, qn)
             if accept_iterate(qn, guess, tol):
                 converged = True

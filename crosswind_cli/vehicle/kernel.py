@@ -28,19 +28,18 @@ wheel accelerations, so body accelerations are computed first and the wheel acce
 follow explicitly (no coupled mass matrix is needed).
 
 The right-hand side :func:`vehicle_rhs` is put together from one function per physical part,
-in this order (the parts of this module with ``inline="always"`` are inlined by numba, no
-call at run time; the wind, road, deck and tower look-ups are called as before):
+in this order (all inlined by numba, ``inline="always"``: no call at run time):
 
 * :func:`earth_to_vehicle`: the transformation T_ve, earth -> body axes (4.4);
-* :func:`lateral_wind`, :func:`vertical_wind`: the wind at the cg, mean, gust and
-  turbulence (thesis section 4.3);
+* :func:`field_value`, :func:`lateral_wind`, :func:`vertical_wind`: the wind at the cg,
+  mean, gust and turbulence (thesis section 4.3);
 * :func:`relative_wind`: the wind relative to the moving body in body axes (4.36, 4.37);
 * :func:`coefficient_set`: the ground's or, on a deck, the deck's coefficient set (6.25,
   Table 6.4);
 * :func:`wind_angles`: relative wind speed, yaw and incidence (4.38 to 4.40);
 * :func:`aerodynamic_coefficients`: the five load coefficients at that yaw and incidence
-  (4.41 to 4.43); ``aerodynamics.tower_shielding.tower_shielding``: their ratios near a
-  tower (8.4 to 8.8);
+  (4.41 to 4.43); ``aerodynamics.tower_shielding.tower_position`` and ``tower_ratios``:
+  their ratios near a tower (8.4 to 8.8);
 * :func:`aerodynamic_loads`: forces and moments on the body (4.41 to 4.43), shielded (8.5);
 * :func:`gravity_loads`: the body's weight in body axes (4.4);
 * :func:`suspension_loads`: the suspension forces' reactions on the body (4.12);
@@ -61,12 +60,38 @@ call at run time; the wind, road, deck and tower look-ups are called as before):
   :func:`seat_acceleration`: the output channels, with the tyres' forces on the deck (6.28),
   the shielding applied (8.4 to 8.8) and the acceleration at the driver's seat.
 
-The parts take vectors as tuples of floats and arrays only where they need them. Numba
-counts the references of an array passed to an inlined function and takes the pair out
-again only where no branch or call lies between; where one would, the caller reads the
-values and passes scalars (the tyre parameters, the road and deck look-ups made in
-:func:`vehicle_rhs` itself), so that the compiled :func:`vehicle_rhs` counts no references
-beyond those of its own arguments (checked on its LLVM IR).
+The time loop :func:`rk4_steps` (the ground's :func:`integrate_vehicle` and the crossing's
+``coupling.kernel.integrate_crossing``) calls :func:`vehicle_rhs` four times per step, and
+the driver :func:`_steer`.
+
+Reference counting. Numba counts the references of every array a compiled function takes
+(and of every array it passes to an inlined function, or slices), once at the start and
+once where the array is last used, and llvmlite takes such a pair out again only when the
+second count lies on every path from the first to the return (no branch holds the last
+use, no call that may fail returns in between) and no other count lies between. Each pair
+left costs two atomic operations, per call. So:
+
+* the parts take vectors as tuples of floats and arrays only where they need them, and an
+  array's last use in a part or in :func:`vehicle_rhs` is never inside a branch: look-ups
+  read their values whether or not they are used (the road's and the deck's nodes, the
+  field's first sample off its grid, the driver's history and stage state), the
+  derivative is written after the recorded channels;
+* :func:`vehicle_rhs` calls nothing that is not inlined, and records into its own result
+  array (the derivative, then the channels) rather than into a row of the output;
+* the functions the time loop calls per stage (:func:`vehicle_rhs`, :func:`_steer`,
+  :func:`end_state`, :func:`stage_window`, ...) are not inlined, and the loop passes them
+  only its own arrays (no slice, no inlined function taking an array), so that only the
+  loop's own arguments are counted, once per call of :func:`rk4_steps`;
+* no branch right after an array's last use tests a condition already tested before it
+  (llvm would duplicate the block holding the count into both paths, see
+  :func:`field_values`).
+
+A constant passed to a compiled function compiles it for that literal value: the kernels
+pass ``np.int64(0)`` rather than ``0``. The small geometry vectors (the road's and the
+field's grids, the deck's placement, the towers) are blocks of the parameter array
+(``layout.P_ROAD``, ``P_FIELD``, ``P_DECK``, ``P_TOWERS``). The unit tests check that the
+stage's functions compile without reference counting; ``benchmarks/run.py`` prints the
+counts.
 """
 
 from __future__ import annotations
@@ -76,7 +101,7 @@ import math
 import numpy as np
 from numba import njit
 
-from ..aerodynamics.tower_shielding import tower_shielding
+from ..aerodynamics.tower_shielding import tower_position, tower_ratios
 from ..bridge.deck_surface import deck_surface
 from ..road.surface import road_height
 from . import layout as L
@@ -107,12 +132,14 @@ def earth_to_vehicle(phi, theta, psi):
 
 @njit(cache=True, error_model="numpy")
 def _poly(p, base, k, x):
-    """Cubic c0 + c1 x + c2 x^2 + c3 x^3 with constants p[base + 4k : base + 4k + 4]."""
+    """Cubic c0 + c1 x + c2 x^2 + c3 x^3 with constants p[base + 4k : base + 4k + 4] (not
+    inlined by numba: twenty copies cost compile time; llvm inlines the call, so that it may
+    not fail, see the module docstring)."""
     j = base + L.N_POLY * k
     return p[j] + x * (p[j + 1] + x * (p[j + 2] + x * p[j + 3]))
 
 
-@njit(cache=True, error_model="numpy")
+@njit(cache=True, inline="always", error_model="numpy")
 def dugoff_lateral_force(tan_alpha, normal_force, cornering_stiffness, mu):
     """Dugoff lateral tyre force, thesis equations 4.24 to 4.26.
 
@@ -142,36 +169,6 @@ def dugoff_lateral_force(tan_alpha, normal_force, cornering_stiffness, mu):
     return -cornering_stiffness * tan_alpha * f
 
 
-@njit(cache=True, error_model="numpy")
-def lateral_wind(t, x, p, wind_u, wind_geom):
-    """Lateral wind normal to the road at time t and road position x, earth frame [m/s].
-
-    Mean plus sharp-edged gust plus (when given) a turbulent field u(x, t) interpolated
-    bilinearly on its grid ``wind_geom = (x0, dx, t0, dt)``; signed by the wind's side.
-    """
-    u = 0.0
-    if t >= p[L.P_WIND_ONSET]:
-        u = p[L.P_WIND_MEAN]
-        if p[L.P_WIND_RAMP] > 0.0 and t < p[L.P_WIND_ONSET] + p[L.P_WIND_RAMP]:
-            u *= (t - p[L.P_WIND_ONSET]) / p[L.P_WIND_RAMP]
-        if p[L.P_FIELD_ON] > 0.0:
-            u += _field(t, x, wind_u, wind_geom)
-    if p[L.P_GUST_ON] <= t < p[L.P_GUST_OFF]:
-        u += p[L.P_GUST_SPEED]
-    return p[L.P_WIND_SIDE] * u
-
-
-@njit(cache=True, error_model="numpy")
-def vertical_wind(t, x, p, wind_w, wind_geom):
-    """Vertical wind (upward positive) at time t and road position x [m/s]."""
-    w = 0.0
-    if t >= p[L.P_WIND_ONSET]:
-        w = p[L.P_WIND_VERT]
-        if p[L.P_FIELD_ON] > 0.0:
-            w += _field(t, x, wind_w, wind_geom)
-    return w
-
-
 @njit(cache=True, inline="always", error_model="numpy")
 def grid_cell(f, n):
     """Cell (i, i1) and weight w of the fractional grid index ``f`` on ``n`` samples, clamped
@@ -188,14 +185,81 @@ def grid_cell(f, n):
     return i, (i + 1 if n > 1 else i), w
 
 
-@njit(cache=True, error_model="numpy")
-def _field(t, x, field, geom):
-    ix, ix1, wx = grid_cell((x - geom[L.WG_X0]) / geom[L.WG_DX], field.shape[0])
-    it, it1, wt = grid_cell((t - geom[L.WG_T0]) / geom[L.WG_DT], field.shape[1])
-    return (
-        (1.0 - wx) * ((1.0 - wt) * field[ix, it] + wt * field[ix, it1])
-        + wx * ((1.0 - wt) * field[ix1, it] + wt * field[ix1, it1])
-    )
+@njit(cache=True, inline="always", error_model="numpy")
+def field_values(t, x, wind_u, wind_w, p):
+    """The turbulent field's two components ``wind_u``, ``wind_w`` (nx, nt) [m/s] at time t and
+    road position x, bilinear on their grid p[P_FIELD + WG_*] = (x0, dx, t0, dt).
+
+    Without a field (``p[P_FIELD_ON] == 0``) the grid is not searched and the (placeholder)
+    first sample is read; the kernel does not use the values then. Both components are read
+    and interpolated on every path, and no branch on the field follows (which llvm would
+    thread through the reads), so that numba's reference counting of the two arrays is
+    pruned (module docstring).
+    """
+    x0 = p[L.P_FIELD + L.WG_X0]
+    dx = p[L.P_FIELD + L.WG_DX]
+    t0 = p[L.P_FIELD + L.WG_T0]
+    dt = p[L.P_FIELD + L.WG_DT]
+    ix = 0
+    ix1 = 0
+    wx = 0.0
+    it = 0
+    it1 = 0
+    wt = 0.0
+    if p[L.P_FIELD_ON] > 0.0:
+        ix, ix1, wx = grid_cell((x - x0) / dx, wind_u.shape[0])
+        it, it1, wt = grid_cell((t - t0) / dt, wind_u.shape[1])
+    u00 = wind_u[ix, it]
+    u01 = wind_u[ix, it1]
+    u10 = wind_u[ix1, it]
+    u11 = wind_u[ix1, it1]
+    w00 = wind_w[ix, it]
+    w01 = wind_w[ix, it1]
+    w10 = wind_w[ix1, it]
+    w11 = wind_w[ix1, it1]
+    fu = (1.0 - wx) * ((1.0 - wt) * u00 + wt * u01) + wx * ((1.0 - wt) * u10 + wt * u11)
+    fw = (1.0 - wx) * ((1.0 - wt) * w00 + wt * w01) + wx * ((1.0 - wt) * w10 + wt * w11)
+    return fu, fw
+
+
+@njit(cache=True, inline="always", error_model="numpy")
+def lateral_wind(t, p, fu):
+    """Lateral wind normal to the road at time t, earth frame [m/s]: mean plus sharp-edged
+    gust plus (when given) the turbulent field's value ``fu`` (:func:`field_values`); signed
+    by the wind's side."""
+    onset = p[L.P_WIND_ONSET]
+    ramp = p[L.P_WIND_RAMP]
+    mean = p[L.P_WIND_MEAN]
+    field_on = p[L.P_FIELD_ON] > 0.0
+    gust_on = p[L.P_GUST_ON]
+    gust_off = p[L.P_GUST_OFF]
+    gust = p[L.P_GUST_SPEED]
+    side = p[L.P_WIND_SIDE]
+    u = 0.0
+    if t >= onset:
+        u = mean
+        if ramp > 0.0 and t < onset + ramp:
+            u *= (t - onset) / ramp
+        if field_on:
+            u += fu
+    if gust_on <= t < gust_off:
+        u += gust
+    return side * u
+
+
+@njit(cache=True, inline="always", error_model="numpy")
+def vertical_wind(t, p, fw):
+    """Vertical wind (upward positive) at time t [m/s]: the mean and (when given) the field's
+    value ``fw``."""
+    onset = p[L.P_WIND_ONSET]
+    vert = p[L.P_WIND_VERT]
+    field_on = p[L.P_FIELD_ON] > 0.0
+    w = 0.0
+    if t >= onset:
+        w = vert
+        if field_on:
+            w += fw
+    return w
 
 
 # ---------------- the parts of vehicle_rhs ----------------
@@ -391,9 +455,9 @@ def body_accelerations(p, loads, v, w):
 
 
 @njit(cache=True, inline="always", error_model="numpy")
-def body_kinematics(ds, phi, theta, T, v, w):
-    """Write the rates of the Euler angles (thesis 4.6) and of the cg's earth position
-    (4.1, T_ev v = T_ve^T v) into ``ds``."""
+def body_kinematics(phi, theta, T, v, w):
+    """The rates of the Euler angles (thesis 4.6) and of the cg's earth position (4.1,
+    T_ev v = T_ve^T v): (droll, dpitch, dyaw, dX, dY, dZ)."""
     t00, t01, t02, t10, t11, t12, t20, t21, t22 = T
     V, vy, vz = v
     wx, wy, wz = w
@@ -402,13 +466,14 @@ def body_kinematics(ds, phi, theta, T, v, w):
     ct = math.cos(theta)
     st = math.sin(theta)
     tt = st / ct
-    ds[L.S_ROLL] = wx + sf * tt * wy + cf * tt * wz
-    ds[L.S_PITCH] = cf * wy - sf * wz
-    ds[L.S_YAW] = (sf * wy + cf * wz) / ct
+    droll = wx + sf * tt * wy + cf * tt * wz
+    dpitch = cf * wy - sf * wz
+    dyaw = (sf * wy + cf * wz) / ct
     # earth velocity = T_ev v = T_ve^T v
-    ds[L.S_X] = t00 * V + t10 * vy + t20 * vz
-    ds[L.S_Y] = t01 * V + t11 * vy + t21 * vz
-    ds[L.S_Z] = t02 * V + t12 * vy + t22 * vz
+    dX = t00 * V + t10 * vy + t20 * vz
+    dY = t01 * V + t11 * vy + t21 * vz
+    dZ = t02 * V + t12 * vy + t22 * vz
+    return droll, dpitch, dyaw, dX, dY, dZ
 
 
 @njit(cache=True, inline="always", error_model="numpy")
@@ -565,70 +630,76 @@ def wheel_accelerations(i, s, p, N, Fys, frame, T, r, acc, w):
 
 
 @njit(cache=True, inline="always", error_model="numpy")
-def record_wheel(rec, i, N, Fys, frame, T, Xw, Yw, Zw, has_deck, wheel_on_deck):
-    """Write wheel i's output channels into ``rec``: tyre forces, centre position and, on a
-    bridge, the tyre's force on the deck (6.28)."""
+def record_wheel(res, i, N, Fys, frame, T, Xw, Yw, Zw, has_deck, wheel_on_deck):
+    """Write wheel i's output channels into the result ``res`` (at ``R_OUT``): tyre forces,
+    centre position and, on a bridge, the tyre's force on the deck (6.28)."""
     _, xy, xz, yx, yy, yz, zy, zz = frame
     _, t01, t02, _, t11, t12, _, t21, t22 = T
-    rec[L.O_FZ + i] = N
-    rec[L.O_FY + i] = Fys
-    rec[L.O_ZW + i] = Zw
-    rec[L.O_YW + i] = Yw
+    R = L.R_OUT
     if has_deck:
-        rec[L.O_XW + i] = Xw
+        res[R + L.O_XW + i] = Xw
     if wheel_on_deck:
         # the tyre's force on the deck (6.28): minus the deck's force on the tyre, earth axes
         zx = xy * yz - xz * yy
         fbx = N * zx + Fys * yx
         fby_t = N * zy + Fys * yy
         fbz_t = N * zz + Fys * yz
-        rec[L.O_DECK_FY + i] = -(t01 * fbx + t11 * fby_t + t21 * fbz_t)
-        rec[L.O_DECK_FZ + i] = -(t02 * fbx + t12 * fby_t + t22 * fbz_t)
+        res[R + L.O_DECK_FY + i] = -(t01 * fbx + t11 * fby_t + t21 * fbz_t)
+        res[R + L.O_DECK_FZ + i] = -(t02 * fbx + t12 * fby_t + t22 * fbz_t)
     elif has_deck:
-        rec[L.O_DECK_FY + i] = 0.0
-        rec[L.O_DECK_FZ + i] = 0.0
+        res[R + L.O_DECK_FY + i] = 0.0
+        res[R + L.O_DECK_FZ + i] = 0.0
+    # the unconditional channels last: the array's last use on every path (module docstring)
+    res[R + L.O_FZ + i] = N
+    res[R + L.O_FY + i] = Fys
+    res[R + L.O_ZW + i] = Zw
+    res[R + L.O_YW + i] = Yw
 
 
 @njit(cache=True, inline="always", error_model="numpy")
-def record_body(rec, t, s, ds, steer, UY, ure, alpha):
-    """Write the body's and the wind's output channels into ``rec``."""
-    rec[L.O_T] = t
-    rec[L.O_X] = s[L.S_X]
-    rec[L.O_Y] = s[L.S_Y]
-    rec[L.O_Z] = s[L.S_Z]
-    rec[L.O_ROLL] = s[L.S_ROLL]
-    rec[L.O_PITCH] = s[L.S_PITCH]
-    rec[L.O_YAW] = s[L.S_YAW]
-    rec[L.O_STEER] = steer
-    rec[L.O_VY_EARTH] = ds[L.S_Y]
-    rec[L.O_VZ_EARTH] = ds[L.S_Z]
-    rec[L.O_WIND_Y] = UY
-    rec[L.O_U_REL] = ure
-    rec[L.O_YAW_WIND] = alpha
+def record_body(res, t, pos, angles, dX, dY, dZ, steer, UY, ure, alpha):
+    """Write the body's and the wind's output channels into ``res`` (at ``R_OUT``): the cg's
+    position ``pos`` and Euler angles ``angles``, its earth velocity (dY, dZ used), the steer
+    angle and the wind."""
+    X, Y, Z = pos
+    phi, theta, psi = angles
+    R = L.R_OUT
+    res[R + L.O_T] = t
+    res[R + L.O_X] = X
+    res[R + L.O_Y] = Y
+    res[R + L.O_Z] = Z
+    res[R + L.O_ROLL] = phi
+    res[R + L.O_PITCH] = theta
+    res[R + L.O_YAW] = psi
+    res[R + L.O_STEER] = steer
+    res[R + L.O_VY_EARTH] = dY
+    res[R + L.O_VZ_EARTH] = dZ
+    res[R + L.O_WIND_Y] = UY
+    res[R + L.O_U_REL] = ure
+    res[R + L.O_YAW_WIND] = alpha
 
 
 @njit(cache=True, inline="always", error_model="numpy")
-def record_towers(rec, zvt, sr):
-    """Write the tower shielding's channels into ``rec`` (8.4 to 8.8): the ratios applied and
-    the head's distance past the nearest tower's downstream boundary."""
+def record_towers(res, zvt, sr):
+    """Write the tower shielding's channels into ``res`` (at ``R_OUT``, 8.4 to 8.8): the ratios
+    applied and the head's distance past the nearest tower's downstream boundary."""
     sr_s, sr_l, sr_p, sr_y, sr_r = sr
-    rec[L.O_SR + L.C_S] = sr_s
-    rec[L.O_SR + L.C_L] = sr_l
-    rec[L.O_SR + L.C_P] = sr_p
-    rec[L.O_SR + L.C_Y] = sr_y
-    rec[L.O_SR + L.C_R] = sr_r
-    rec[L.O_ZVT] = zvt
+    R = L.R_OUT
+    res[R + L.O_SR + L.C_S] = sr_s
+    res[R + L.O_SR + L.C_L] = sr_l
+    res[R + L.O_SR + L.C_P] = sr_p
+    res[R + L.O_SR + L.C_Y] = sr_y
+    res[R + L.O_SR + L.C_R] = sr_r
+    res[R + L.O_ZVT] = zvt
 
 
 @njit(cache=True, inline="always", error_model="numpy")
-def seat_acceleration(p, acc, w):
+def seat_acceleration(seat, acc, w):
     """Acceleration at the driver's seat along body y and z [m/s^2]: a_cg + dw x r_s +
-    w x (w x r_s) with r_s the seat position in body axes (the ride-comfort input)."""
+    w x (w x r_s) with r_s = ``seat`` the seat position in body axes (the ride-comfort input)."""
     acy, acz, dwx, dwy, dwz = acc
     wx, wy, wz = w
-    sx = p[L.P_SEAT]
-    sy = p[L.P_SEAT + 1]
-    sz = p[L.P_SEAT + 2]
+    sx, sy, sz = seat
     wrx = wy * sz - wz * sy
     wry = wz * sx - wx * sz
     wrz = wx * sy - wy * sx
@@ -636,9 +707,8 @@ def seat_acceleration(p, acc, w):
 
 
 @njit(cache=True, error_model="numpy")
-def vehicle_rhs(t, s, steer, p, road_z, road_geom, wind_u, wind_w, wind_geom, deck_wx, deck_win, deck_geom,
-                ds, rec):
-    """Time derivative of the state; optionally records the output channels.
+def vehicle_rhs(t, s, steer, p, road_z, wind_u, wind_w, deck, deck_rows, res):
+    """Time derivative of the state; optionally the output channels.
 
     Parameters
     ----------
@@ -648,21 +718,33 @@ def vehicle_rhs(t, s, steer, p, road_z, road_geom, wind_u, wind_w, wind_geom, de
         State (layout.S_*).
     steer : float
         Front-wheel steer angle delta [rad], counter-clockwise about body z positive.
-    p : ndarray
-        Packed parameters (layout.P_*).
-    road_z, road_geom : ndarray
-        Road grid heights (ny, nx) [m] and (x0, dx, y0, dy) [m] (layout.RG_*).
-    wind_u, wind_w, wind_geom : ndarray
-        Turbulent field components (nx, nt) [m/s] and their grid (x0, dx, t0, dt)
-        (layout.WG_*).
-    deck_wx, deck_win, deck_geom : ndarray
-        The bridge deck around the vehicle at this time
-        (:func:`~crosswind_cli.bridge.deck_surface.deck_surface`) and its placement
-        (layout.D_*); ``deck_geom[D_ON] == 0`` on the ground.
-    ds : ndarray (27,)
-        Output: the derivative.
-    rec : ndarray (N_OUT,) or (0,)
-        When of length N_OUT, receives the output channels at this state.
+    p : ndarray (layout.N_PARAM,)
+        Packed parameters (layout.P_*), with the road's and the field's grids and the deck's
+        placement (``P_ROAD``, ``P_FIELD``, ``P_DECK``; ``p[P_DECK + D_ON] == 0`` on the
+        ground).
+    road_z : ndarray (ny, nx)
+        Road grid heights [m] on the grid ``p[P_ROAD + RG_*]``.
+    wind_u, wind_w : ndarray (nx, nt)
+        Turbulent field components [m/s] on the grid ``p[P_FIELD + WG_*]``.
+    deck : ndarray (m, layout.N_SURFACE_COLS), m >= 2
+        The surface window of the bridge deck around the vehicle at this time, its first
+        ``deck_rows`` rows (:func:`~crosswind_cli.bridge.deck_surface.deck_surface`).
+    deck_rows : int
+        Number of deck nodes in the window (0 on the ground).
+    res : ndarray (layout.N_STATE,) or (layout.N_RESULT,)
+        Output: the derivative; when of length N_RESULT, also the output channels at
+        ``R_OUT + O_*`` (all but ``O_INT_Y``; the deck's only on a bridge and the towers'
+        only with towers, the others left as they are).
+
+    Notes
+    -----
+    Numba counts the references of every array this function takes and of the arrays it
+    passes to its inlined parts; it takes each count out again (at compile time) only where
+    the array's last use lies on every path from the count to the return and no other count
+    lies between (llvmlite's reference-count pruning). So every array's last use here and
+    in the parts is unconditional (reads are hoisted out of branches; the derivative is
+    written last) and nothing is called that is not inlined: the compiled function counts
+    no references at all (checked on its LLVM IR, ``benchmarks/run.py``).
     """
     X = s[L.S_X]
     Y = s[L.S_Y]
@@ -673,18 +755,20 @@ def vehicle_rhs(t, s, steer, p, road_z, road_geom, wind_u, wind_w, wind_geom, de
     v = (p[L.P_SPEED], s[L.S_VY], s[L.S_VZ])
     w = (s[L.S_WX], s[L.S_WY], s[L.S_WZ])
     T = earth_to_vehicle(phi, theta, psi)
-    recording = rec.shape[0] > 0
+    recording = res.shape[0] >= L.N_RESULT
 
-    has_deck = deck_geom[L.D_ON] > 0.0
-    deck_x0 = deck_geom[L.D_X0]
-    lane_y = deck_geom[L.D_LANE_Y]
-    surface_dz = deck_geom[L.D_SURFACE_DZ]
-    on_deck = has_deck and 0.0 <= X - deck_x0 <= deck_geom[L.D_LENGTH]
-    deck_set = on_deck and deck_geom[L.D_DECK_AERO] > 0.0
+    has_deck = p[L.P_DECK + L.D_ON] > 0.0
+    deck_x0 = p[L.P_DECK + L.D_X0]
+    lane_y = p[L.P_DECK + L.D_LANE_Y]
+    surface_dz = p[L.P_DECK + L.D_SURFACE_DZ]
+    on_deck = has_deck and 0.0 <= X - deck_x0 <= p[L.P_DECK + L.D_LENGTH]
+    deck_set = on_deck and p[L.P_DECK + L.D_DECK_AERO] > 0.0
+    seat = (p[L.P_SEAT], p[L.P_SEAT + 1], p[L.P_SEAT + 2])
 
     # ---------------- body: aerodynamic loads (4.36 to 4.43), near a tower shielded (8.4 to 8.8) ----
-    UY = lateral_wind(t, X, p, wind_u, wind_geom)
-    UZ = vertical_wind(t, X, p, wind_w, wind_geom)
+    fu, fw = field_values(t, X, wind_u, wind_w, p)
+    UY = lateral_wind(t, p, fu)
+    UZ = vertical_wind(t, p, fw)
     uxe, uye, uze = relative_wind(UY, UZ, v, T)
     cb, db, y_min, y_max, y_scale = coefficient_set(deck_set)
     ure2, ure, yaw_rad, alpha, beta, side = wind_angles(uxe, uye, uze, p[y_min], p[y_max], p[y_scale])
@@ -693,8 +777,9 @@ def vehicle_rhs(t, s, steer, p, road_z, road_geom, wind_u, wind_w, wind_geom, de
     zvt = math.nan
     sr = (1.0, 1.0, 1.0, 1.0, 1.0)
     if towers:
-        zvt, sr_s, sr_l, sr_p, sr_y, sr_r = tower_shielding(p, L.P_TOWERS, X, yaw_rad * 57.29577951308232)
-        sr = (sr_s, sr_l, sr_p, sr_y, sr_r)
+        zvt, shielded, a = tower_position(p, L.P_TOWERS, X, yaw_rad * 57.29577951308232)
+        if shielded:
+            sr = tower_ratios(p, L.P_TOWERS, zvt, a)
     loads = aerodynamic_loads(p[L.P_RHO], p[L.P_AF], p[L.P_LV], ure2, side, coef, towers, sr)
 
     # ---------------- body: gravity, suspension, accelerations (4.13 to 4.16), kinematics (4.6) ----
@@ -702,20 +787,20 @@ def vehicle_rhs(t, s, steer, p, road_z, road_geom, wind_u, wind_w, wind_geom, de
     loads = suspension_loads(s, p, loads)
     acc, dvy, dvz = body_accelerations(p, loads, v, w)
     _, _, dwx, dwy, dwz = acc
-    body_kinematics(ds, phi, theta, T, v, w)
-    ds[L.S_VY] = dvy
-    ds[L.S_VZ] = dvz
-    ds[L.S_WX] = dwx
-    ds[L.S_WY] = dwy
-    ds[L.S_WZ] = dwz
+    droll, dpitch, dyaw, dX, dY, dZ = body_kinematics(phi, theta, T, v, w)
+
+    # the deck under the cg (recorded), looked up while the window is still in use below
+    zc = 0.0
+    if recording and on_deck:
+        _, zc, _, _, _, _ = deck_surface(deck, deck_rows, X - deck_x0, Y + lane_y, surface_dz)
 
     # ---------------- wheels: tyres and wheel equations (4.17 to 4.28) ----------------
     front = axle_frame(s, p, L.WHEEL_FR, L.WHEEL_FL, True, steer, T)
     rear = axle_frame(s, p, L.WHEEL_RR, L.WHEEL_RL, False, steer, T)
-    road_x0 = road_geom[L.RG_X0]
-    road_dx = road_geom[L.RG_DX]
-    road_y0 = road_geom[L.RG_Y0]
-    road_dy = road_geom[L.RG_DY]
+    road_x0 = p[L.P_ROAD + L.RG_X0]
+    road_dx = p[L.P_ROAD + L.RG_DX]
+    road_y0 = p[L.P_ROAD + L.RG_Y0]
+    road_dy = p[L.P_ROAD + L.RG_DY]
     ha = p[L.P_HA]
     klz = p[L.P_KLZ]
     clz = p[L.P_CLZ]
@@ -732,7 +817,7 @@ def vehicle_rhs(t, s, steer, p, road_z, road_geom, wind_u, wind_w, wind_geom, de
         vdz = 0.0
         wheel_on_deck = False
         if has_deck:
-            wheel_on_deck, zb, zbx, zby, ht, vdy = deck_surface(deck_wx, deck_win, Xw - deck_x0, Yw + lane_y,
+            wheel_on_deck, zb, zbx, zby, ht, vdy = deck_surface(deck, deck_rows, Xw - deck_x0, Yw + lane_y,
                                                                 surface_dz)
             if wheel_on_deck:
                 h += zb
@@ -743,45 +828,48 @@ def vehicle_rhs(t, s, steer, p, road_z, road_geom, wind_u, wind_w, wind_geom, de
         Fys = tyre_lateral_force(cy, mu, N, frame, T, vw, wheel_on_deck, vdy, vdz)
         dyw, dzw = wheel_accelerations(i, s, p, N, Fys, frame, T, r, acc, w)
         b = L.S_WHEEL0 + L.N_WHEEL_STATE * i
-        ds[b + L.WHEEL_Y] = s[b + L.WHEEL_VY]
-        ds[b + L.WHEEL_Z] = s[b + L.WHEEL_VZ]
-        ds[b + L.WHEEL_VY] = dyw
-        ds[b + L.WHEEL_VZ] = dzw
+        res[b + L.WHEEL_Y] = s[b + L.WHEEL_VY]
+        res[b + L.WHEEL_Z] = s[b + L.WHEEL_VZ]
+        res[b + L.WHEEL_VY] = dyw
+        res[b + L.WHEEL_VZ] = dzw
         if recording:
-            record_wheel(rec, i, N, Fys, frame, T, Xw, Yw, Zw, has_deck, wheel_on_deck)
+            record_wheel(res, i, N, Fys, frame, T, Xw, Yw, Zw, has_deck, wheel_on_deck)
 
     if recording:
-        record_body(rec, t, s, ds, steer, UY, ure, alpha)
+        record_body(res, t, (X, Y, Z), (phi, theta, psi), dX, dY, dZ, steer, UY, ure, alpha)
         # the towers' and the deck's channels only where there are any (the rest stay zero)
         if towers:
-            record_towers(rec, zvt, sr)
+            record_towers(res, zvt, sr)
         if has_deck:
-            rec[L.O_ON_DECK] = 1.0 if on_deck else 0.0
-            zc = 0.0
-            if on_deck:
-                _, zc, _, _, _, _ = deck_surface(deck_wx, deck_win, X - deck_x0, Y + lane_y, surface_dz)
-            rec[L.O_DECK_Z] = zc
-        rec[L.O_SEAT_AY], rec[L.O_SEAT_AZ] = seat_acceleration(p, acc, w)
+            res[L.R_OUT + L.O_ON_DECK] = 1.0 if on_deck else 0.0
+            res[L.R_OUT + L.O_DECK_Z] = zc
+        res[L.R_OUT + L.O_SEAT_AY], res[L.R_OUT + L.O_SEAT_AZ] = seat_acceleration(seat, acc, w)
+
+    # the body's derivative last (the result's last use on every path)
+    res[L.S_X] = dX
+    res[L.S_Y] = dY
+    res[L.S_Z] = dZ
+    res[L.S_ROLL] = droll
+    res[L.S_PITCH] = dpitch
+    res[L.S_YAW] = dyaw
+    res[L.S_VY] = dvy
+    res[L.S_VZ] = dvz
+    res[L.S_WX] = dwx
+    res[L.S_WY] = dwy
+    res[L.S_WZ] = dwz
 
 
-@njit(cache=True, error_model="numpy")
-def _delayed(out, n, frac, d, dt, col, dcol):
-    """Value of channel ``col`` at time (n + frac - d) dt from the recorded history.
-
-    Grid points are taken exactly; half steps use cubic Hermite interpolation with the
-    recorded derivative channel ``dcol``. Before the start the initial value holds.
-    """
-    j = n - d
-    if j < 0:
-        return out[0, col], out[0, dcol]
-    if frac == 0.0:
-        return out[j, col], out[j, dcol]
+@njit(cache=True, inline="always", error_model="numpy")
+def _hermite(j, frac, dt, y0, g0, y1, g1):
+    """A recorded channel's value and rate at the fraction ``frac`` of the step from grid
+    point j (values y0, y1 and rates g0, g1 at j and j + 1): grid points exactly, half steps
+    by cubic Hermite interpolation; before the start (j < 0) the initial value holds."""
+    if j < 0 or frac == 0.0:
+        return y0, g0
     if frac == 1.0:
-        return out[j + 1, col], out[j + 1, dcol]
-    y0 = out[j, col]
-    y1 = out[j + 1, col]
-    m0 = out[j, dcol] * dt
-    m1 = out[j + 1, dcol] * dt
+        return y1, g1
+    m0 = g0 * dt
+    m1 = g1 * dt
     s = frac
     s2 = s * s
     s3 = s2 * s
@@ -792,38 +880,82 @@ def _delayed(out, n, frac, d, dt, col, dcol):
 
 @njit(cache=True, error_model="numpy")
 def _steer(p, out, n, frac, dt, s_stage):
-    """Driver's steer angle (4.52) for the RK4 stage at (n + frac) dt."""
-    if p[L.P_DRIVER_ON] <= 0.0:
-        return 0.0
+    """Driver's steer angle (4.52) for the RK4 stage at (n + frac) dt.
+
+    With a delay of d steps the driver sees the recorded history at (n + frac - d) dt
+    (:func:`_hermite`); without one, the stage state ``s_stage`` itself. Both are read
+    whichever applies (the arrays' last use on every path, see :func:`vehicle_rhs`).
+    """
+    off = p[L.P_DRIVER_ON] <= 0.0
     d = int(p[L.P_DELAY_STEPS] + 0.5)
-    if d == 0:
-        # no delay: the stage state itself
-        y = s_stage[L.S_Y]
-        _, t01, _, _, t11, _, _, t21, _ = earth_to_vehicle(s_stage[L.S_ROLL], s_stage[L.S_PITCH], s_stage[L.S_YAW])
-        vy_e = t01 * p[L.P_SPEED] + t11 * s_stage[L.S_VY] + t21 * s_stage[L.S_VZ]
-    else:
-        y, vy_e = _delayed(out, n, frac, d, dt, L.O_Y, L.O_VY_EARTH)
-    delta = -p[L.P_LAMBDA1] * (y - p[L.P_TARGET_Y]) - p[L.P_LAMBDA2] * vy_e
-    if p[L.P_LAMBDA3] != 0.0:
-        # the trim driver: the integral of the lane offset up to the delayed time
-        tau = (n + frac - d) * dt
+    lambda1 = p[L.P_LAMBDA1]
+    lambda2 = p[L.P_LAMBDA2]
+    lambda3 = p[L.P_LAMBDA3]
+    target = p[L.P_TARGET_Y]
+    ratio = p[L.P_STEER_RATIO]
+    speed = p[L.P_SPEED]
+    # the stage state (no delay)
+    y_s = s_stage[L.S_Y]
+    roll_s = s_stage[L.S_ROLL]
+    pitch_s = s_stage[L.S_PITCH]
+    yaw_s = s_stage[L.S_YAW]
+    vy_s = s_stage[L.S_VY]
+    vz_s = s_stage[L.S_VZ]
+    # the history around (n + frac - d) dt (a delay): grid points j and j1
+    j = n - d
+    j0 = j if j >= 0 else 0
+    j1 = j0 + 1 if j >= 0 and frac != 0.0 else j0
+    y0 = out[j0, L.O_Y]
+    v0 = out[j0, L.O_VY_EARTH]
+    i0 = out[j0, L.O_INT_Y]
+    y1 = out[j1, L.O_Y]
+    v1 = out[j1, L.O_VY_EARTH]
+    i1 = out[j1, L.O_INT_Y]
+    int_n = out[n, L.O_INT_Y]
+    steer = 0.0
+    if not off:
         if d == 0:
-            integral = out[n, L.O_INT_Y] + frac * dt * s_stage[L.S_Y]
+            y = y_s
+            _, t01, _, _, t11, _, _, t21, _ = earth_to_vehicle(roll_s, pitch_s, yaw_s)
+            vy_e = t01 * speed + t11 * vy_s + t21 * vz_s
         else:
-            integral, _ = _delayed(out, n, frac, d, dt, L.O_INT_Y, L.O_Y)
-        if tau < 0.0:
-            tau = 0.0
-        delta -= p[L.P_LAMBDA3] * (integral - p[L.P_TARGET_Y] * tau)
-    return delta / p[L.P_STEER_RATIO]
+            y, vy_e = _hermite(j, frac, dt, y0, v0, y1, v1)
+        delta = -lambda1 * (y - target) - lambda2 * vy_e
+        if lambda3 != 0.0:
+            # the trim driver: the integral of the lane offset up to the delayed time
+            tau = (n + frac - d) * dt
+            if d == 0:
+                integral = int_n + frac * dt * y_s
+            else:
+                integral, _ = _hermite(j, frac, dt, i0, y0, i1, y1)
+            if tau < 0.0:
+                tau = 0.0
+            delta -= lambda3 * (integral - target * tau)
+        steer = delta / ratio
+    return steer
 
 
-@njit(cache=True, error_model="numpy", inline="always")
+@njit(cache=True, error_model="numpy")
 def _record_integral(out, n, dt, s):
-    """The integral of the cg's lateral position Y up to t = n dt (trapezoidal on the grid)."""
-    if n == 0:
-        out[0, L.O_INT_Y] = 0.0
-    else:
-        out[n, L.O_INT_Y] = out[n - 1, L.O_INT_Y] + 0.5 * dt * (out[n - 1, L.O_Y] + s[L.S_Y])
+    """The integral of the cg's lateral position Y up to t = n dt (trapezoidal on the grid),
+    into ``out[n, O_INT_Y]``."""
+    m = n - 1 if n > 0 else 0
+    before = out[m, L.O_INT_Y]
+    y_before = out[m, L.O_Y]
+    y = s[L.S_Y]
+    value = 0.0
+    if n > 0:
+        value = before + 0.5 * dt * (y_before + y)
+    out[n, L.O_INT_Y] = value
+
+
+@njit(cache=True, error_model="numpy")
+def _record_channels(out, n, res):
+    """Copy the output channels a recording right-hand side wrote into ``res`` (at ``R_OUT``)
+    into ``out[n]``, all but the time loop's own ``O_INT_Y``."""
+    for c in range(L.N_OUT):
+        if c != L.O_INT_Y:
+            out[n, c] = res[L.R_OUT + c]
 
 
 MAX_RATE = 50.0
@@ -831,96 +963,141 @@ MAX_RATE = 50.0
 has diverged numerically (no physical motion of a road vehicle comes near)."""
 
 
-@njit(cache=True, error_model="numpy", inline="always")
+@njit(cache=True, error_model="numpy")
 def end_state(s, p):
     """How the state ``s`` ends a run (layout.END_*): END_COMPLETED while it may go on."""
     acc = 0.0
     for j in range(L.N_STATE):
         acc += s[j]
-    if not math.isfinite(acc):
-        return L.END_NON_FINITE
     # rates no lorry reaches (a numerical instability grows through them within a few steps,
     # long before the state overflows): a body turning at 50 rad/s or a wheel moving at 50 m/s
     # relative to the body
-    if abs(s[L.S_WX]) > MAX_RATE or abs(s[L.S_WY]) > MAX_RATE or abs(s[L.S_WZ]) > MAX_RATE:
-        return L.END_NON_FINITE
+    diverged = abs(s[L.S_WX]) > MAX_RATE or abs(s[L.S_WY]) > MAX_RATE or abs(s[L.S_WZ]) > MAX_RATE
     for i in range(L.N_WHEELS):
         b = L.S_WHEEL0 + L.N_WHEEL_STATE * i
         if abs(s[b + L.WHEEL_VY]) > MAX_RATE or abs(s[b + L.WHEEL_VZ]) > MAX_RATE:
-            return L.END_NON_FINITE
-    if abs(s[L.S_ROLL]) > p[L.P_ROLL_LIMIT]:
-        return L.END_ROLLED_OVER
-    if abs(s[L.S_Y] - p[L.P_TARGET_Y]) > p[L.P_LATERAL_LIMIT]:
-        return L.END_LEFT_ROAD
-    return L.END_COMPLETED
-
-
-@njit(cache=True, error_model="numpy", inline="always")
-def _blend(win0, win1, frac, win):
-    """The deck window at a fraction of the step: linear in time between its two ends."""
-    for r in range(win.shape[0]):
-        for c in range(win.shape[1]):
-            win[r, c] = (1.0 - frac) * win0[r, c] + frac * win1[r, c]
-
-
-@njit(cache=True, error_model="numpy", inline="always")
-def rk4_step(n, dt, s, p, road_z, road_geom, wind_u, wind_w, wind_geom, deck_wx, win0, win1, deck_geom, out,
-             k1, k2, k3, k4, tmp, win, none):
-    """Advance the state ``s`` in place from t = n dt to (n + 1) dt by one RK4 step.
-
-    Stage 1 records the output channels of step n in ``out[n]`` (the driver's history).
-    ``win0`` and ``win1`` are the deck window at the two ends of the step (zero rows on the
-    ground); the stages see it interpolated linearly in time (``win`` is scratch space;
-    ``none`` an empty array, the stages' "record nothing").
-    """
-    t = n * dt
-    half = 0.5 * dt
-    _record_integral(out, n, dt, s)
-    _blend(win0, win1, 0.0, win)
-    d1 = _steer(p, out, n, 0.0, dt, s)
-    vehicle_rhs(t, s, d1, p, road_z, road_geom, wind_u, wind_w, wind_geom, deck_wx, win, deck_geom, k1, out[n])
-    for j in range(L.N_STATE):
-        tmp[j] = s[j] + half * k1[j]
-    _blend(win0, win1, 0.5, win)
-    d2 = _steer(p, out, n, 0.5, dt, tmp)
-    vehicle_rhs(t + half, tmp, d2, p, road_z, road_geom, wind_u, wind_w, wind_geom, deck_wx, win, deck_geom, k2, none)
-    for j in range(L.N_STATE):
-        tmp[j] = s[j] + half * k2[j]
-    d3 = _steer(p, out, n, 0.5, dt, tmp)
-    vehicle_rhs(t + half, tmp, d3, p, road_z, road_geom, wind_u, wind_w, wind_geom, deck_wx, win, deck_geom, k3, none)
-    for j in range(L.N_STATE):
-        tmp[j] = s[j] + dt * k3[j]
-    _blend(win0, win1, 1.0, win)
-    d4 = _steer(p, out, n, 1.0, dt, tmp)
-    vehicle_rhs(t + dt, tmp, d4, p, road_z, road_geom, wind_u, wind_w, wind_geom, deck_wx, win, deck_geom, k4, none)
-    for j in range(L.N_STATE):
-        s[j] += dt / 6.0 * (k1[j] + 2.0 * k2[j] + 2.0 * k3[j] + k4[j])
+            diverged = True
+    rolled = abs(s[L.S_ROLL]) > p[L.P_ROLL_LIMIT]
+    left = abs(s[L.S_Y] - p[L.P_TARGET_Y]) > p[L.P_LATERAL_LIMIT]
+    end = L.END_COMPLETED
+    if not math.isfinite(acc) or diverged:
+        end = L.END_NON_FINITE
+    elif rolled:
+        end = L.END_ROLLED_OVER
+    elif left:
+        end = L.END_LEFT_ROAD
+    return end
 
 
 @njit(cache=True, error_model="numpy")
-def record_state(n, dt, s, p, road_z, road_geom, wind_u, wind_w, wind_geom, deck_wx, win, deck_geom, out, k1):
-    """Record the output channels of state ``s`` at t = n dt in ``out[n]``."""
+def stage_window(wx, win0, win1, rows, frac, deck):
+    """The surface window ``deck`` at a fraction of the step: the deck window's values linear
+    in time between its two ends ``win0`` and ``win1``, the nodes' positions ``wx``; its
+    first ``rows`` rows."""
+    for r in range(rows):
+        deck[r, L.W_X] = wx[r]
+        for c in range(L.N_WINDOW_COLS):
+            deck[r, c] = (1.0 - frac) * win0[r, c] + frac * win1[r, c]
+
+
+@njit(cache=True, error_model="numpy")
+def copy_window(wx, win, rows, deck):
+    """The surface window ``deck`` of the deck window ``win`` at the nodes ``wx``, its first
+    ``rows`` rows."""
+    for r in range(rows):
+        deck[r, L.W_X] = wx[r]
+        for c in range(L.N_WINDOW_COLS):
+            deck[r, c] = win[r, c]
+
+
+@njit(cache=True, error_model="numpy")
+def rk4_steps(n0, n1, dt, s, p, road_z, wind_u, wind_w, wx, win0, win1, rows, deck, out, k1, k2, k3, k4, tmp):
+    """Advance the state ``s`` in place by RK4 steps from t = n0 dt to n1 dt, or until the run
+    ends (:func:`end_state`).
+
+    Stage 1 of step n records the output channels of step n in ``out[n]`` (the driver's
+    history). ``wx``, ``win0`` and ``win1`` are the deck window's nodes and its values at the
+    two ends of the step, ``rows`` of them (0 on the ground); the stages see it interpolated
+    linearly in time (``deck``, :func:`stage_window`, is scratch space). ``k1``
+    (layout.N_RESULT,) and ``k2``, ``k3``, ``k4``, ``tmp`` (layout.N_STATE,) are scratch
+    space; ``k1`` receives the channels, and its channels not written by the right-hand
+    side must be zero (they are in ``out``).
+
+    Returns
+    -------
+    n : int
+        The step reached.
+    end : int
+        How the state ended the run (layout.END_*), END_COMPLETED at n1.
+
+    Notes
+    -----
+    The time loop passes only its own arrays to the functions it calls (no slices, no
+    inlined function taking an array), so that no step counts any reference.
+    """
+    for n in range(n0, n1):
+        t = n * dt
+        half = 0.5 * dt
+        _record_integral(out, n, dt, s)
+        if rows > 0:
+            stage_window(wx, win0, win1, rows, 0.0, deck)
+        d1 = _steer(p, out, n, 0.0, dt, s)
+        vehicle_rhs(t, s, d1, p, road_z, wind_u, wind_w, deck, rows, k1)
+        _record_channels(out, n, k1)
+        for j in range(L.N_STATE):
+            tmp[j] = s[j] + half * k1[j]
+        if rows > 0:
+            stage_window(wx, win0, win1, rows, 0.5, deck)
+        d2 = _steer(p, out, n, 0.5, dt, tmp)
+        vehicle_rhs(t + half, tmp, d2, p, road_z, wind_u, wind_w, deck, rows, k2)
+        for j in range(L.N_STATE):
+            tmp[j] = s[j] + half * k2[j]
+        d3 = _steer(p, out, n, 0.5, dt, tmp)
+        vehicle_rhs(t + half, tmp, d3, p, road_z, wind_u, wind_w, deck, rows, k3)
+        for j in range(L.N_STATE):
+            tmp[j] = s[j] + dt * k3[j]
+        if rows > 0:
+            stage_window(wx, win0, win1, rows, 1.0, deck)
+        d4 = _steer(p, out, n, 1.0, dt, tmp)
+        vehicle_rhs(t + dt, tmp, d4, p, road_z, wind_u, wind_w, deck, rows, k4)
+        for j in range(L.N_STATE):
+            s[j] += dt / 6.0 * (k1[j] + 2.0 * k2[j] + 2.0 * k3[j] + k4[j])
+        end = end_state(s, p)
+        if end != L.END_COMPLETED:
+            return n + 1, end
+    return n1, L.END_COMPLETED
+
+
+@njit(cache=True, error_model="numpy")
+def record_state(n, dt, s, p, road_z, wind_u, wind_w, wx, win, rows, deck, out, res):
+    """Record the output channels of state ``s`` at t = n dt in ``out[n]``, with the deck
+    window (``wx``, ``win``, ``rows`` nodes) as it is then; ``deck`` and ``res``
+    (layout.N_RESULT,) are scratch space as in :func:`rk4_steps`."""
     _record_integral(out, n, dt, s)
+    if rows > 0:
+        copy_window(wx, win, rows, deck)
     d = _steer(p, out, n, 0.0, dt, s)
-    vehicle_rhs(n * dt, s, d, p, road_z, road_geom, wind_u, wind_w, wind_geom, deck_wx, win, deck_geom, k1, out[n])
+    vehicle_rhs(n * dt, s, d, p, road_z, wind_u, wind_w, deck, rows, res)
+    _record_channels(out, n, res)
 
 
-def no_deck() -> tuple[np.ndarray, np.ndarray, np.ndarray]:
-    """The deck arguments of :func:`vehicle_rhs` on the ground."""
-    return np.zeros(0), np.zeros((0, L.N_WINDOW_COLS)), np.zeros(L.N_DECK_GEOM)
+def no_deck() -> tuple[np.ndarray, int]:
+    """The deck arguments of :func:`vehicle_rhs` on the ground: an empty surface window (two
+    rows of zeros, none in use) and its row count 0."""
+    return np.zeros((2, L.N_SURFACE_COLS)), 0
 
 
 @njit(cache=True, nogil=True, error_model="numpy")
-def integrate_vehicle(s0, p, road_z, road_geom, wind_u, wind_w, wind_geom, n_steps, dt):
+def integrate_vehicle(s0, p, road_z, wind_u, wind_w, n_steps, dt):
     """Fixed-step RK4 integration of the lorry on the ground (thesis 4.6.1, Figure 4.9).
 
     Parameters
     ----------
     s0 : ndarray (27,)
         Initial state.
-    p : ndarray
-        Packed parameters.
-    road_z, road_geom, wind_u, wind_w, wind_geom : ndarray
+    p : ndarray (layout.N_PARAM,)
+        Packed parameters, with the road's and the field's grids (``vehicle.model``).
+    road_z, wind_u, wind_w : ndarray
         Road grid and turbulent wind field, see :func:`vehicle_rhs`.
     n_steps : int
         Number of steps.
@@ -941,24 +1118,18 @@ def integrate_vehicle(s0, p, road_z, road_geom, wind_u, wind_w, wind_geom, n_ste
     """
     out = np.zeros((n_steps + 1, L.N_OUT))
     s = s0.copy()
-    k1 = np.empty(L.N_STATE)
+    k1 = np.zeros(L.N_RESULT)
     k2 = np.empty(L.N_STATE)
     k3 = np.empty(L.N_STATE)
     k4 = np.empty(L.N_STATE)
     tmp = np.empty(L.N_STATE)
-    deck_wx = np.zeros(0)
-    win = np.zeros((0, L.N_WINDOW_COLS))
-    deck_geom = np.zeros(L.N_DECK_GEOM)
-    none = np.empty(0)
-    for n in range(n_steps):
-        rk4_step(n, dt, s, p, road_z, road_geom, wind_u, wind_w, wind_geom, deck_wx, win, win, deck_geom, out,
-                 k1, k2, k3, k4, tmp, win, none)
-        end = end_state(s, p)
-        if end == L.END_NON_FINITE:
-            return out[: n + 1], s, end
-        if end != L.END_COMPLETED:
-            record_state(n + 1, dt, s, p, road_z, road_geom, wind_u, wind_w, wind_geom, deck_wx, win, deck_geom,
-                         out, k1)
-            return out[: n + 2], s, end
-    record_state(n_steps, dt, s, p, road_z, road_geom, wind_u, wind_w, wind_geom, deck_wx, win, deck_geom, out, k1)
-    return out, s, L.END_COMPLETED
+    wx = np.zeros(2)
+    win = np.zeros((2, L.N_WINDOW_COLS))
+    deck = np.zeros((2, L.N_SURFACE_COLS))
+    none = np.int64(0)  # (not a literal 0: numba would compile the callees for the constant)
+    n, end = rk4_steps(none, n_steps, dt, s, p, road_z, wind_u, wind_w, wx, win, win, none, deck, out, k1, k2, k3,
+                       k4, tmp)
+    if end == L.END_NON_FINITE:
+        return out[:n], s, end
+    record_state(n, dt, s, p, road_z, wind_u, wind_w, wx, win, none, deck, out, k1)
+    return out[: n + 1], s, end

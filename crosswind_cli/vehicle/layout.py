@@ -4,12 +4,30 @@ The config is packed once into these plain float64 arrays (``vehicle.model``); t
 (``vehicle.kernel``) never sees a config object. Wheels are numbered as in the thesis
 (4.7.1): W1 front-right, W2 rear-right, W3 front-left, W4 rear-left, i.e. with the default
 wind from the right, W1/W2 upwind and W3/W4 downwind.
+
+The kernel takes few arrays: the state, the parameters (which also hold the towers, the
+road's and the wind field's grids and the deck's placement, as blocks at ``P_TOWERS``,
+``P_ROAD``, ``P_FIELD`` and ``P_DECK``), the road's heights, the field's two components,
+the deck window around the vehicle and the result (the derivative, followed by the output
+channels when recording, ``R_OUT``).
 """
 
 from __future__ import annotations
 
 from ..aerodynamics.tower_shielding import TOWER_BLOCK
-from ..bridge.deck_surface import N_WINDOW_COLS, W_RX, W_RY, W_UY, W_UZ, W_VRX, W_VRY, W_VUY, W_VUZ  # noqa: F401 (passed on)
+from ..bridge.deck_surface import (  # noqa: F401 (passed on)
+    N_SURFACE_COLS,
+    N_WINDOW_COLS,
+    W_RX,
+    W_RY,
+    W_UY,
+    W_UZ,
+    W_VRX,
+    W_VRY,
+    W_VUY,
+    W_VUZ,
+    W_X,
+)
 
 # ---- state vector (27) --------------------------------------------------------------
 S_X, S_Y, S_Z = 0, 1, 2            # body cg position in the earth frame (ECS) [m]
@@ -66,12 +84,19 @@ N_TOWER_BLOCK = TOWER_BLOCK    # the tower block's length, as aerodynamics.tower
 P_LAMBDA3 = P_TOWERS + N_TOWER_BLOCK   # driver's trim (integral) gain on the lane offset [rad/(m s)]
 P_ROLL_LIMIT = P_LAMBDA3 + 1    # |roll| beyond which the run ends: the vehicle has rolled over [rad]
 P_LATERAL_LIMIT = P_LAMBDA3 + 2  # |Y - target| beyond which the run ends: off the road [m]
-N_PARAM = P_LAMBDA3 + 3
+P_ROAD = P_LAMBDA3 + 3          # the road's grid (RG_* entries below; vehicle.model.place_road)
+N_ROAD_GEOM = 4
+P_FIELD = P_ROAD + N_ROAD_GEOM  # the turbulent wind field's grid (WG_* entries below)
+N_FIELD_GEOM = 4
+P_DECK = P_FIELD + N_FIELD_GEOM  # the deck's placement on a bridge (D_* entries below), zero on the ground
+N_DECK_GEOM = 6
+N_PARAM = P_DECK + N_DECK_GEOM
 
 C_S, C_L, C_P, C_Y, C_R = 0, 1, 2, 3, 4
 N_POLY = 4                      # constants c0..c3 of each coefficient's cubic in P_COEF etc.
 
-# ---- grid geometry of the road (road_geom) and of the turbulent wind field (wind_geom) --
+# ---- grid geometry of the road (road_geom, at P_ROAD) and of the turbulent wind field -----
+# ---- (WindInput.field_geom, at P_FIELD) -------------------------------------------------
 RG_X0, RG_DX, RG_Y0, RG_DY = 0, 1, 2, 3   # road: first column's X, spacing; first line's Y, spacing [m]
 WG_X0, WG_DX, WG_T0, WG_DT = 0, 1, 2, 3   # wind: first point's x, spacing [m]; first time, time step [s]
 
@@ -100,20 +125,25 @@ O_ZVT = 50                      # head past the nearest tower's downstream bound
 O_INT_Y = 51                    # integral of the cg's lateral position Y over time (the trim driver) [m s]
 N_OUT = 52
 
+# ---- the right-hand side's result: the derivative (N_STATE), then, when recording, the -----
+# ---- output channels O_* at R_OUT + O_* (all but O_INT_Y, which the time loop keeps) ------
+R_OUT = N_STATE
+N_RESULT = N_STATE + N_OUT
+
 # ---- how a run ended (the kernels' status) ----------------------------------------------
 END_COMPLETED = 0               # ran to its last step
 END_NON_FINITE = 1              # the state became NaN or infinite, or diverged (kernel.MAX_RATE): a numerical failure
 END_ROLLED_OVER = 2             # |roll| passed the tipping angle (the model holds no further)
 END_LEFT_ROAD = 3               # the cg left the road (|Y - target| past the limit)
 
-# ---- deck geometry passed to the kernel on a bridge (coupling.crossing) ---------------
+# ---- the deck's placement on a bridge (deck_geom of coupling.crossing, at P_DECK) ----------
 D_ON = 0                        # 1.0 when a deck exists
 D_X0 = 1                        # road X of the deck's first node [m]
 D_LANE_Y = 2                    # deck-axis Y of the vehicle's lane centre (vehicle Y = 0) [m]
 D_SURFACE_DZ = 3                # height of the road surface above the deck's axis [m]
 D_DECK_AERO = 4                 # 1.0: on the deck the vehicle uses the deck coefficient set
 D_LENGTH = 5                    # deck length [m]
-N_DECK_GEOM = 6
-# columns of the deck window (nodal uy, uz, rx, ry and their rates at the stage time): W_UY ..
-# W_VRY and N_WINDOW_COLS, defined with the deck's kinematics in bridge.deck_surface and
-# imported from there above
+# columns of the deck window (nodal uy, uz, rx, ry and their rates, W_UY .. W_VRY, N_WINDOW_COLS)
+# and of the surface window the vehicle reads at a stage time (those and the nodes' positions
+# W_X, N_SURFACE_COLS), defined with the deck's kinematics in bridge.deck_surface and imported
+# from there above

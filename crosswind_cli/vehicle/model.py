@@ -87,7 +87,9 @@ def pack_parameters(case: CaseConfig, wind: WindInput) -> np.ndarray:
     Returns
     -------
     ndarray (layout.N_PARAM,)
-        Parameters at the indices ``layout.P_*``, SI units (the driver's delay in steps).
+        Parameters at the indices ``layout.P_*``, SI units (the driver's delay in steps),
+        with the wind field's grid (``P_FIELD``); the road's grid (``P_ROAD``) is placed by
+        :func:`place_road`, the deck's (``P_DECK``, zero here: the ground) by the crossing.
 
     References
     ----------
@@ -154,6 +156,7 @@ def pack_parameters(case: CaseConfig, wind: WindInput) -> np.ndarray:
     p[L.P_FIELD_ON] = 1.0 if wind.has_field else 0.0
     p[L.P_WIND_ONSET] = wind.onset
     p[L.P_WIND_RAMP] = case.wind.ramp_time
+    p[L.P_FIELD : L.P_FIELD + L.N_FIELD_GEOM] = wind.field_geom
     if case.towers is not None:
         from ..aerodynamics.tower_shielding import pack_towers
 
@@ -191,6 +194,47 @@ def road_arrays(road: RoadGrid) -> tuple[np.ndarray, np.ndarray]:
         (x0, dx, y0, dy) of the grid [m].
     """
     return np.ascontiguousarray(road.z, dtype=np.float64), np.array([road.x0, road.dx, road.y0, road.dy])
+
+
+def place_road(p: np.ndarray, road_geom: np.ndarray) -> np.ndarray:
+    """Write the road's grid into the parameters' road block (``layout.P_ROAD``), in place.
+
+    Parameters
+    ----------
+    p : ndarray (layout.N_PARAM,)
+        Packed parameters (:func:`pack_parameters`).
+    road_geom : ndarray (4,)
+        (x0, dx, y0, dy) of the road grid [m] (:func:`road_arrays`).
+
+    Returns
+    -------
+    ndarray
+        ``p``.
+    """
+    p[L.P_ROAD : L.P_ROAD + L.N_ROAD_GEOM] = road_geom
+    return p
+
+
+def with_grids(p: np.ndarray, road_geom: np.ndarray, wind: WindInput) -> np.ndarray:
+    """A copy of the parameters with the road's and the wind field's grids in their blocks.
+
+    Parameters
+    ----------
+    p : ndarray (layout.N_PARAM,)
+        Packed parameters.
+    road_geom : ndarray (4,)
+        (x0, dx, y0, dy) of the road grid [m].
+    wind : WindInput
+        The wind whose field the kernel is given (its ``field_geom``).
+
+    Returns
+    -------
+    ndarray (layout.N_PARAM,)
+        The copy, float64.
+    """
+    q = place_road(np.array(p, dtype=np.float64), road_geom)
+    q[L.P_FIELD : L.P_FIELD + L.N_FIELD_GEOM] = wind.field_geom
+    return q
 
 
 def nominal_state(p: np.ndarray, lateral_position: float = 0.0) -> np.ndarray:
@@ -248,7 +292,8 @@ def static_equilibrium(
     Parameters
     ----------
     p : ndarray (layout.N_PARAM,)
-        Packed parameters (:func:`pack_parameters`).
+        Packed parameters (:func:`pack_parameters`); the road's and the field's grids are
+        taken from ``road_geom`` and ``wind``.
     road_z, road_geom : ndarray
         Road heights [m] and grid (x0, dx, y0, dy) [m] (:func:`road_arrays`).
     wind : WindInput
@@ -271,11 +316,12 @@ def static_equilibrium(
     Thesis 4.2.4 (equations of motion of the body and the wheel-tyres) and 4.6.1 (the first
     5.0 s let the moving vehicle reach a stable status).
     """
+    p = with_grids(p, road_geom, wind)
     s0 = nominal_state(p, lateral_position)
     unknowns = [L.S_Z, L.S_ROLL, L.S_PITCH] + [L.s_wheel(i, 1) for i in range(4)]
     residual_idx = [L.S_VZ, L.S_WX, L.S_WY] + [L.s_wheel(i, 3) for i in range(4)]
     ds = np.zeros(L.N_STATE)
-    none = np.empty(0)
+    deck, deck_rows = no_deck()
 
     def state(x: np.ndarray) -> np.ndarray:
         s = s0.copy()
@@ -290,7 +336,7 @@ def static_equilibrium(
     def residual(x: np.ndarray, road: np.ndarray = road_z) -> np.ndarray:
         s = state(x)
         # evaluated just before t = 0, so that a gust starting at t = 0 is not yet on
-        vehicle_rhs(-1e-9, s, 0.0, p, road, road_geom, wind.field_u, wind.field_w, wind.field_geom, *no_deck(), ds, none)
+        vehicle_rhs(-1e-9, s, 0.0, p, road, wind.field_u, wind.field_w, deck, deck_rows, ds)
         return ds[residual_idx].copy()
 
     sol = optimize.root(residual, s0[unknowns], method="hybr", tol=1e-12)

@@ -23,7 +23,7 @@ from ..wind.inputs import build_wind_input
 from ..wind.turbulence import cached_field
 from . import layout as L
 from .kernel import integrate_vehicle
-from .model import pack_parameters, road_arrays, static_equilibrium
+from .model import pack_parameters, place_road, road_arrays, static_equilibrium
 
 ROADS: KeyedCache[RoadGrid] = KeyedCache(32, "road realisations")
 """Road realisations by road config and seed (a critical sweep's realisations each keep their
@@ -266,7 +266,8 @@ def prepare(case: CaseConfig, seed: int, min_length: float = 0.0, road_seed: int
     Returns
     -------
     p : ndarray (layout.N_PARAM,)
-        Packed parameters.
+        Packed parameters, with the road's and the wind field's grids (``P_ROAD``,
+        ``P_FIELD``).
     road_z, road_geom : ndarray
         Road heights [m] and grid (x0, dx, y0, dy) [m].
     wind : WindInput
@@ -284,6 +285,7 @@ def prepare(case: CaseConfig, seed: int, min_length: float = 0.0, road_seed: int
     p = pack_parameters(case, wind)
     check_time_step(case, p, wind)
     road_z, road_geom = road_arrays(road_for(case, seed if road_seed is None else road_seed))
+    place_road(p, road_geom)
     s0 = static_equilibrium(p, road_z, road_geom, wind, lateral_position=0.0)
     return p, road_z, road_geom, wind, s0
 
@@ -324,8 +326,7 @@ def simulate_ground(case: CaseConfig, seed: int | None = None, road_seed: int | 
     p, road_z, road_geom, wind, s0 = prepare(case, seed, road_seed=road_seed)
     dt = case.simulation.time_step
     n_steps = int(round(case.end_time() / dt))
-    out, _, end = integrate_vehicle(s0, p, road_z, road_geom, wind.field_u, wind.field_w, wind.field_geom, n_steps,
-                                    dt)
+    out, _, end = integrate_vehicle(s0, p, road_z, wind.field_u, wind.field_w, n_steps, dt)
     return vehicle_run(case, seed, out, s0, end)
 
 

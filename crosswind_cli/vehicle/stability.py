@@ -22,6 +22,7 @@ import numpy as np
 
 from . import layout as L
 from .kernel import no_deck, vehicle_rhs
+from .model import with_grids
 
 
 def state_jacobian(p, road_z, road_geom, wind, s0, eps: float = 1e-7) -> np.ndarray:
@@ -30,7 +31,8 @@ def state_jacobian(p, road_z, road_geom, wind, s0, eps: float = 1e-7) -> np.ndar
     Parameters
     ----------
     p : ndarray (layout.N_PARAM,)
-        Packed parameters (copied; the driver is switched off in the copy).
+        Packed parameters (copied, with the grids of ``road_geom`` and ``wind``; the driver is
+        switched off in the copy).
     road_z, road_geom : ndarray
         Road heights [m] and grid (x0, dx, y0, dy) [m].
     wind : WindInput
@@ -45,22 +47,21 @@ def state_jacobian(p, road_z, road_geom, wind, s0, eps: float = 1e-7) -> np.ndar
     ndarray (layout.N_STATE, layout.N_STATE)
         The Jacobian at t = 0 [SI units of each state derivative per unit state].
     """
-    p = p.copy()
+    p = with_grids(p, road_geom, wind)
     p[L.P_DRIVER_ON] = 0.0
     n = L.N_STATE
     J = np.zeros((n, n))
     dp = np.zeros(n)
     dm = np.zeros(n)
-    none = np.empty(0)
-    deck = no_deck()
+    deck, deck_rows = no_deck()
     for j in range(n):
         h = eps * max(1.0, abs(s0[j]))
         sp = s0.copy()
         sp[j] += h
         sm = s0.copy()
         sm[j] -= h
-        vehicle_rhs(0.0, sp, 0.0, p, road_z, road_geom, wind.field_u, wind.field_w, wind.field_geom, *deck, dp, none)
-        vehicle_rhs(0.0, sm, 0.0, p, road_z, road_geom, wind.field_u, wind.field_w, wind.field_geom, *deck, dm, none)
+        vehicle_rhs(0.0, sp, 0.0, p, road_z, wind.field_u, wind.field_w, deck, deck_rows, dp)
+        vehicle_rhs(0.0, sm, 0.0, p, road_z, wind.field_u, wind.field_w, deck, deck_rows, dm)
         J[:, j] = (dp - dm) / (2 * h)
     return J
 
@@ -175,7 +176,9 @@ def stable_time_step(p: np.ndarray, wind) -> float:
     Thesis 4.6.1 (fourth-order Runge-Kutta for the vehicle).
     """
     q = np.array(p, dtype=np.float64)
-    # the limit is that of the still air at the start: no gust, no field
+    # the limit is that of the still air at the start: no gust, no field; on the level road
+    # of _limit_of, off any deck (the grids' and the deck's blocks do not enter the key)
     for k in (L.P_GUST_SPEED, L.P_FIELD_ON, L.P_WIND_MEAN, L.P_WIND_VERT):
         q[k] = 0.0
+    q[L.P_ROAD : L.P_DECK + L.N_DECK_GEOM] = 0.0
     return _limit_of(q.tobytes(), (float(wind.side),))

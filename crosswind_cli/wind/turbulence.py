@@ -1,11 +1,20 @@
 """Turbulent crosswind fields along the road (thesis 4.3.1, equations 4.29 to 4.35).
 
 u (horizontal, normal to the road) and w (vertical) at points x_j = j Delta along the road,
-sampled every dt, by the spectral representation with double-indexed frequencies and the
-closed-form triangular coherence factor (:mod:`.spectral_representation`), FFT-accelerated.
-u and w use independent random phases (the thesis writes the same symbol in 4.29a and
-4.29b; the same phases would make them fully coherent, which they are not). The two
-components are generated in two threads.
+sampled every dt, by the spectral representation with the closed-form triangular coherence
+factor (:mod:`.spectral_representation`), FFT-accelerated, by one of two methods
+(``wind.turbulence.method``):
+
+* ``recursive`` (the default): single-indexed frequencies and the factor applied as its
+  AR(1) recursion along the road, with random complex (Gaussian) amplitudes; linear in the
+  number of points;
+* ``double_indexed``: the thesis's double-indexed frequencies (4.32) with random phases,
+  n (n + 1) / 2 FFTs; kept to reproduce the thesis's method.
+
+Both have the target cross-spectral matrix S(omega) C^|j-m| (4.29 to 4.31). u and w use
+independent random numbers (the thesis writes the same symbol in 4.29a and 4.29b; the same
+phases would make them fully coherent, which they are not). The two components are
+generated in two threads.
 """
 
 from __future__ import annotations
@@ -26,6 +35,8 @@ from .spectral_representation import (
     coherence_conditioning,
     double_indexed_frequencies,
     simulate_field,
+    simulate_field_recursive,
+    single_indexed_frequencies,
 )
 
 ILL_CONDITIONED = 1e10
@@ -81,11 +92,24 @@ class FieldWarning(UserWarning):
     """A field was generated but something about it deserves the user's attention."""
 
 
-def _component(spectrum, n_points, n_freq, d_omega, decay, spacing, n_samples, rng):
-    omega = double_indexed_frequencies(n_points, n_freq, d_omega)
+METHODS = {
+    "recursive": "spectral representation, single-indexed frequencies, closed-form triangular factor as its AR(1) "
+                 "recursion along the road, random complex Gaussian amplitudes (4.29-4.31)",
+    "double_indexed": "spectral representation, double-indexed frequencies, closed-form triangular factor (4.29-4.33)",
+}
+"""The methods of ``wind.turbulence.method`` and the description a field's attrs carry."""
+
+
+def _component(method, spectrum, n_points, n_freq, d_omega, decay, spacing, n_samples, rng):
+    if method == "recursive":
+        omega = single_indexed_frequencies(n_freq, d_omega)
+    else:
+        omega = double_indexed_frequencies(n_points, n_freq, d_omega)
     # S(omega) one-sided in rad/s = S(n) / (2 pi); amplitude sqrt(2 d_omega S(omega))
     s_omega = spectrum(omega / (2.0 * math.pi)) / (2.0 * math.pi)
     amplitude = np.sqrt(2.0 * d_omega * s_omega)
+    if method == "recursive":
+        return simulate_field_recursive(amplitude, omega, decay, spacing, n_points, n_samples, rng, workers=1)
     phases = rng.uniform(0.0, 2.0 * math.pi, size=omega.shape)
     return simulate_field(amplitude, omega, decay, spacing, n_samples, phases, workers=1)
 
@@ -103,7 +127,8 @@ def generate_field(cfg: TurbulenceConfig, mean_speed: float, length: float, dura
     length, duration : float
         Road length [m] and time [s] the field must cover.
     rng_u, rng_w : numpy.random.Generator
-        Independent streams of the phases of u and w.
+        Independent streams of the random amplitudes (``recursive``) or phases
+        (``double_indexed``) of u and w.
 
     Returns
     -------
@@ -112,7 +137,8 @@ def generate_field(cfg: TurbulenceConfig, mean_speed: float, length: float, dura
         [m/s] at x_j = j ``cfg.spacing`` [m], j = 0 .. ceil(length / spacing), and t_p = p
         ``cfg.time_step`` [s] over at least ``duration`` (an FFT-friendly length); the
         frequencies reach ``cfg.cutoff_frequency`` (default the Nyquist frequency)
-        [Hz], the coherence is exp(-lambda omega Delta / (2 pi U)) (4.31).
+        [Hz], the coherence is exp(-lambda omega Delta / (2 pi U)) (4.31); by
+        ``cfg.method``.
 
     Raises
     ------
@@ -129,7 +155,8 @@ def generate_field(cfg: TurbulenceConfig, mean_speed: float, length: float, dura
     References
     ----------
     Thesis 4.3.1, equations 4.29 to 4.35; Shinozuka spectral representation with
-    double-indexed frequencies (Deodatis 1996), Kaimal and Lumley-Panofsky spectra.
+    double-indexed frequencies (Deodatis 1996) or, by default, single-indexed with the
+    Cholesky factor's recursion (Veers 1988); Kaimal and Lumley-Panofsky spectra.
     """
     if mean_speed <= 0:
         raise ValueError("turbulence needs a positive mean speed")
@@ -142,12 +169,15 @@ def generate_field(cfg: TurbulenceConfig, mean_speed: float, length: float, dura
     cutoff = cfg.cutoff_frequency if cfg.cutoff_frequency is not None else 0.5 / dt
     n_freq = max(1, min(n_samples // 2, int(math.floor(2.0 * math.pi * cutoff / d_omega))))
     decay = cfg.coherence_decay / (2.0 * math.pi * mean_speed)  # C = exp(-decay omega Delta), 4.31
-    cond = coherence_conditioning(decay, spacing, d_omega / n_points, n_points)
+    method = cfg.method
+    omega_min = d_omega if method == "recursive" else d_omega / n_points  # omega_k = k d_omega, or 4.32 at k = m = 1
+    cond = coherence_conditioning(decay, spacing, omega_min, n_points, tridiagonal=method == "recursive")
     if cond > ILL_CONDITIONED:
         warnings.warn(
             f"wind.turbulence: the coherence matrix of points {spacing:g} m apart is ill-conditioned at the lowest "
             f"frequency (condition number {cond:.2g}): neighbouring points are almost fully coherent. The "
-            "closed-form triangular factor stays exact, but a coarser spacing would give the same field for less work.",
+            "closed-form triangular factor (and its recursion) stays exact, but a coarser spacing would give the "
+            "same field for less work.",
             FieldWarning,
             stacklevel=2,
         )
@@ -168,11 +198,13 @@ def generate_field(cfg: TurbulenceConfig, mean_speed: float, length: float, dura
         # a large field: u and w in two threads (a sweep's points may all wait for one common
         # field); small ones stay in the caller's thread, which a sweep already runs in parallel
         with ThreadPoolExecutor(max_workers=len(jobs)) as pool:
-            futures = [pool.submit(_component, spec, n_points, n_freq, d_omega, decay, spacing, n_samples, rng)
+            futures = [pool.submit(_component, method, spec, n_points, n_freq, d_omega, decay, spacing, n_samples,
+                                   rng)
                        for spec, rng in jobs]
             comps = [f.result() for f in futures]
     else:
-        comps = [_component(spec, n_points, n_freq, d_omega, decay, spacing, n_samples, rng) for spec, rng in jobs]
+        comps = [_component(method, spec, n_points, n_freq, d_omega, decay, spacing, n_samples, rng)
+                 for spec, rng in jobs]
     u = comps[0]
     w = comps[1] if len(comps) > 1 else np.zeros_like(u)
     x = np.arange(n_points) * spacing
@@ -182,7 +214,7 @@ def generate_field(cfg: TurbulenceConfig, mean_speed: float, length: float, dura
         "ill_conditioned": bool(cond > ILL_CONDITIONED),
         "n_frequencies": n_freq,
         "frequency_step_rad_s": d_omega,
-        "method": "spectral representation, double-indexed frequencies, closed-form triangular factor (4.29-4.33)",
+        "method": METHODS[method],
         "w_spectrum": "none" if cfg.spectrum_w is None else f"lumley_panofsky ({cfg.spectrum_w.form})",
     }
     return TurbulentField(x=x, t=t, u=u, w=w, mean_speed=mean_speed, u_star=u_star, height=z, attrs=attrs)
@@ -218,7 +250,7 @@ def cached_field(cfg: TurbulenceConfig, mean_speed: float, length: float, durati
     seed : int
         The seed the generators derive from [-]; part of the cache key.
     rngs : callable
-        Returns (rng_u, rng_w), the generators of the phases of u and w.
+        Returns (rng_u, rng_w), the generators of the random numbers of u and w.
 
     Returns
     -------

@@ -8,7 +8,13 @@ import pytest
 from crosswind_cli.config.models import CaseConfig
 from crosswind_cli.vehicle import layout as L
 from crosswind_cli.vehicle.kernel import dugoff_lateral_force, no_deck, vehicle_rhs
-from crosswind_cli.vehicle.model import GRAVITY, pack_parameters, road_arrays, static_equilibrium
+from crosswind_cli.vehicle.model import (
+    GRAVITY,
+    pack_parameters,
+    place_road,
+    road_arrays,
+    static_equilibrium,
+)
 from crosswind_cli.vehicle.simulate import road_for
 from crosswind_cli.wind.inputs import build_wind_input
 
@@ -46,7 +52,15 @@ def _packed(case: CaseConfig, rho=None):
     if rho is not None:
         p[L.P_RHO] = rho
     road_z, road_geom = road_arrays(road_for(case, case.seed))
+    place_road(p, road_geom)
     return p, road_z, road_geom, wind
+
+
+def _rhs(p, road_z, wind, s):
+    """The kernel's derivative and output channels at state s, t = 0, no steer, on the ground."""
+    res = np.zeros(L.N_RESULT)
+    vehicle_rhs(0.0, s, 0.0, p, road_z, wind.field_u, wind.field_w, *no_deck(), res)
+    return res[: L.N_STATE], res[L.R_OUT :]
 
 
 def test_static_equilibrium_carries_the_weight():
@@ -55,9 +69,7 @@ def test_static_equilibrium_carries_the_weight():
     vp = case.vehicle.parameters
     p, road_z, road_geom, wind = _packed(case, rho=0.0)
     s = static_equilibrium(p, road_z, road_geom, wind)
-    rec = np.zeros(L.N_OUT)
-    ds = np.zeros(L.N_STATE)
-    vehicle_rhs(0.0, s, 0.0, p, road_z, road_geom, wind.field_u, wind.field_w, wind.field_geom, *no_deck(), ds, rec)
+    ds, rec = _rhs(p, road_z, wind, s)
     fz = rec[L.O_FZ : L.O_FZ + 4]
     g = GRAVITY
     total = (vp.body_mass + 2 * vp.front_wheel_mass + 2 * vp.rear_wheel_mass) * g
@@ -78,9 +90,7 @@ def test_wheel_off_the_road_has_no_normal_force():
     p, road_z, road_geom, wind = _packed(case, rho=0.0)
     s = static_equilibrium(p, road_z, road_geom, wind)
     s[L.s_wheel(0, 1)] += 0.2  # lift W1's centre 0.2 m relative to the body
-    rec = np.zeros(L.N_OUT)
-    ds = np.zeros(L.N_STATE)
-    vehicle_rhs(0.0, s, 0.0, p, road_z, road_geom, wind.field_u, wind.field_w, wind.field_geom, *no_deck(), ds, rec)
+    _, rec = _rhs(p, road_z, wind, s)
     assert rec[L.O_FZ] == 0.0
     assert rec[L.O_FY] == 0.0
     assert rec[L.O_FZ + 1] > 0
@@ -95,8 +105,42 @@ def test_gravity_in_body_axes_with_roll():
     s = np.zeros(L.N_STATE)
     s[L.S_Z] = 100.0  # far above the road
     s[L.S_ROLL] = 0.3
-    ds = np.zeros(L.N_STATE)
-    vehicle_rhs(0.0, s, 0.0, p, road_z, road_geom, wind.field_u, wind.field_w, wind.field_geom, *no_deck(), ds, np.empty(0))
+    ds = np.zeros(L.N_STATE)  # the derivative alone: nothing recorded
+    vehicle_rhs(0.0, s, 0.0, p, road_z, wind.field_u, wind.field_w, *no_deck(), ds)
     # free fall: d(v_y)/dt = -g sin(phi) cos(theta), d(v_z)/dt = -g cos(phi) cos(theta)
     assert ds[L.S_VY] == pytest.approx(-GRAVITY * np.sin(0.3))
     assert ds[L.S_VZ] == pytest.approx(-GRAVITY * np.cos(0.3))
+
+
+def _reference_counts(kernel, *args) -> tuple[int, int]:
+    """NRT_incref and NRT_decref calls left in the LLVM IR of ``kernel`` compiled afresh (numba
+    shows no IR of cached code) for ``args``."""
+    from numba import njit
+
+    fresh = njit(error_model="numpy")(kernel.py_func)
+    fresh(*args)
+    ir = "".join(fresh.inspect_llvm().values())
+    tag = f"{len(kernel.__name__)}{kernel.__name__}B"
+    own = [f for f in ir.split("\ndefine ")[1:] if tag in f.split("\n")[0] and "cpython" not in f.split("\n")[0]]
+    assert own
+    return sum(f.count("@NRT_incref(") for f in own), sum(f.count("@NRT_decref(") for f in own)
+
+
+def test_the_step_counts_no_references():
+    """The functions the RK4 loop calls per stage compile without reference counting: each
+    array's last use lies on every path and nothing that may fail is called (numba's
+    NRT_incref/NRT_decref pairs pruned, vehicle.kernel), so a stage does no atomic operation."""
+    from crosswind_cli.vehicle.kernel import _steer, end_state, stage_window
+
+    case = CaseConfig.model_validate({"road": {"kind": "plane", "length": 128.0}, "towers": {"positions": [60.0]}})
+    p, road_z, road_geom, wind = _packed(case)
+    p[L.P_DECK + L.D_ON] = 1.0  # the deck's branches compiled too (they are, whatever the values)
+    s = static_equilibrium(p, road_z, road_geom, wind)
+    deck, _ = no_deck()
+    out = np.zeros((4, L.N_OUT))
+    assert _reference_counts(vehicle_rhs, 0.0, s, 0.0, p, road_z, wind.field_u, wind.field_w, deck, 2,
+                             np.zeros(L.N_RESULT)) == (0, 0)
+    assert _reference_counts(_steer, p, out, 1, 0.5, 0.001, s) == (0, 0)
+    assert _reference_counts(end_state, s, p) == (0, 0)
+    assert _reference_counts(stage_window, np.zeros(2), np.zeros((2, L.N_WINDOW_COLS)),
+                             np.zeros((2, L.N_WINDOW_COLS)), 2, 0.5, deck) == (0, 0)

@@ -55,8 +55,7 @@ def test_stability_limit_is_where_the_kernel_blows_up():
         dt = limit * factor
         case = _smooth_still(0.001)
         p, road_z, road_geom, wind, s0 = prepare(case, case.seed)
-        out, s, end = integrate_vehicle(s0, p, road_z, road_geom, wind.field_u, wind.field_w, wind.field_geom,
-                                        int(10.0 / dt), dt)
+        out, s, end = integrate_vehicle(s0, p, road_z, wind.field_u, wind.field_w, int(10.0 / dt), dt)
         if finite:
             assert end == L.END_COMPLETED and np.isfinite(out).all()
             assert np.max(np.abs(out[:, L.O_ROLL])) < 1e-3

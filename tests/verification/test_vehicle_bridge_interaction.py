@@ -17,7 +17,7 @@ import math
 import numpy as np
 import pytest
 
-from crosswind_cli.bridge.deck_surface import deck_surface
+from crosswind_cli.bridge.deck_surface import N_SURFACE_COLS, W_X, deck_surface
 from crosswind_cli.coupling.kernel import shape_values
 from crosswind_cli.coupling.sprung_mass import GRAVITY
 from crosswind_cli.coupling.verification import (
@@ -46,9 +46,12 @@ def test_shape_values_are_work_consistent_with_deck_surface(tmp_path):
     wx = np.empty(len(x))
     win = np.empty((len(x), 8))
     deck_window(x, phi, q, q * 0.0, 0, len(x), wx, win)
+    surface = np.zeros((len(x), N_SURFACE_COLS))
+    surface[:, :8] = win
+    surface[:, W_X] = wx
     buf = np.empty((2, phi.shape[2]))
     for xd in (0.3, 7.9, 12.5, 24.99):
-        found, zb, _, _, _, _ = deck_surface(wx, win, xd, 1.5, 0.4)
+        found, zb, _, _, _, _ = deck_surface(surface, len(x), xd, 1.5, 0.4)
         shape_values(x, phi, xd, 1.5, 0.4, buf)
         assert found
         assert zb == pytest.approx(buf[1] @ q, rel=1e-12, abs=1e-15)

@@ -106,7 +106,7 @@ import crosswind_cli.vehicle.simulate as sim
 from crosswind_cli.vehicle.kernel import integrate_vehicle
 p, rz, rg, wind, s0 = sim.prepare(case, case.seed)
 s0 = s0.copy(); s0[3] = 0.01; s0[6] = 0.05
-out, s, _end = integrate_vehicle(s0, p, rz, rg, wind.field_u, wind.field_w, wind.field_geom, 30, 0.002)
+out, s, _end = integrate_vehicle(s0, p, rz, wind.field_u, wind.field_w, 30, 0.002)
 json.dump({"out": out.tolist(), "s": s.tolist()}, sys.stdout)
 """
     results = interpreted_and_jitted(code, timeout=300)
