@@ -190,7 +190,7 @@ def field_values(t, x, wind_u, wind_w, p):
     """The turbulent field's two components ``wind_u``, ``wind_w`` (nx, nt) [m/s] at time t and
     road position x, bilinear on their grid p[P_FIELD + WG_*] = (x0, dx, t0, dt).
 
-    Without a field (``p[P_FIELD_ON] == 0``) the grid is not searched and the (placeholder)
+    Without a field (``p[P_FIELD_ON] == 0``) the grid is not searched and the (1 x 1, zero)
     first sample is read; the kernel does not use the values then. Both components are read
     and interpolated on every path, and no branch on the field follows (which llvm would
     thread through the reads), so that numba's reference counting of the two arrays is

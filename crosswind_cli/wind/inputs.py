@@ -54,7 +54,7 @@ class WindInput:
 
     @property
     def has_field(self) -> bool:
-        """Whether a turbulent field is packed (the placeholder is a single zero)."""
+        """Whether a turbulent field is packed (without one, each component is a 1 x 1 array of zero)."""
         return self.field_u.size > 1
 
 
