@@ -9,7 +9,10 @@ The way in from Python is :class:`crosswind_cli.case.Case` (``from crosswind_cli
 Case``, loaded on first use so that ``import crosswind_cli`` stays light); docs/api.md.
 """
 
+from .numba_cache import choose_cache_dir
 from .version import __version__
+
+choose_cache_dir()  # a read-only install with no writable home still caches its kernels
 
 
 def __getattr__(name: str):

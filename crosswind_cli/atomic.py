@@ -22,16 +22,20 @@ from pathlib import Path
 from .errors import OutputError
 
 
+def refusal(exc: OSError) -> str:
+    """Why the file system refused a write, in words (a full disk, a read-only file system)."""
+    if exc.errno == errno.ENOSPC:
+        return "no space left on the device (the disk is full)"
+    if exc.errno == errno.EROFS:
+        return "the file system is read-only"
+    if exc.errno in (errno.EACCES, errno.EPERM):
+        return "permission denied"
+    return exc.strerror or str(exc)
+
+
 def output_error(path: Path | str, exc: OSError) -> OutputError:
     """A one-line message for an output that could not be written."""
-    reason = exc.strerror or str(exc)
-    if exc.errno == errno.ENOSPC:
-        reason = "no space left on the device (the disk is full)"
-    elif exc.errno == errno.EROFS:
-        reason = "the file system is read-only"
-    elif exc.errno in (errno.EACCES, errno.EPERM):
-        reason = "permission denied"
-    return OutputError(f"{path}: cannot write the output: {reason}; nothing was written there")
+    return OutputError(f"{path}: cannot write the output: {refusal(exc)}; nothing was written there")
 
 
 def _host() -> str:

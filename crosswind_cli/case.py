@@ -49,14 +49,25 @@ class Case(CaseSpec):
 
     def check(self) -> str:
         """Check what a run or sweep of this case would refuse, without running it: the time
-        step against the vehicle's RK4 stability limit and, for a sweep, every point it starts
-        from. Returns a short description (``"critical, 4300 points to start from"``).
+        step against the vehicle's RK4 stability limit; for a sweep, every point it starts
+        from; for traffic, everything its config decides (the planned vehicles, their lanes,
+        headways, count and memory: :func:`crosswind_cli.coupling.traffic.check_traffic`, what
+        a run checks first). Returns a short description (``"critical, 4300 points to start
+        from"``).
 
         Raises
         ------
         ConfigError
             Naming the case, the key and the problem.
         """
+        if self.config.traffic is not None:
+            from .coupling.traffic import check_traffic
+
+            try:
+                return check_traffic(self.config, self.config.seed, self.base_dir).describe(self.config)
+            except ConfigError as exc:
+                text = str(exc)
+                raise ConfigError(text if text.startswith(self.where) else f"{self.where}: {text}") from None
         if self.config.vehicle is not None:
             from .vehicle.simulate import check_time_step
 
@@ -66,14 +77,15 @@ class Case(CaseSpec):
         return f"{self.config.sweep.kind}, {len(self.plan())} points to start from"
 
     def simulate(self, seed: int | None = None, road_seed: int | None = None,
-                 vehicle_acts_on_deck: bool = True) -> RunResult:
+                 vehicle_acts_on_deck: bool = True, progress=None) -> RunResult:
         """One run of the case (its ``sweep:`` section ignored): on the ground, crossing the
-        bridge, or the bridge alone; see :func:`crosswind_cli.simulation.simulate`."""
+        bridge, the bridge alone or traffic; see :func:`crosswind_cli.simulation.simulate`
+        (``progress(steps done, steps)``: a traffic run's, as ``cw run`` shows it)."""
         from .simulation import simulate
 
         try:
             return simulate(self.config, seed, self.base_dir, road_seed=road_seed,
-                            vehicle_acts_on_deck=vehicle_acts_on_deck)
+                            vehicle_acts_on_deck=vehicle_acts_on_deck, progress=progress)
         except ConfigError as exc:  # an input found bad while computing: named after the case
             text = str(exc)
             raise ConfigError(text if text.startswith(self.where) else f"{self.where}: {text}") from None
@@ -112,12 +124,27 @@ class Case(CaseSpec):
             raise ConfigError(text if text.startswith(self.where) else f"{self.where}: {text}") from None
 
     def wind_field(self, seed: int | None = None) -> TurbulentField:
-        """The turbulent wind field a run of the case drives through (``wind.turbulence``)."""
+        """The turbulent wind field a run of the case drives through (``wind.turbulence``): the
+        one vehicle's field along its road, or without a vehicle the field the run's bridge sees
+        (along the deck for the bridge alone; both approaches and the deck for traffic)."""
         if self.config.wind.turbulence is None:
             raise ConfigError(f"{self.where}: wind.turbulence: null; this config has no turbulent wind to generate")
+        seed = self.config.seed if seed is None else int(seed)
+        if self.config.vehicle is None and self.config.traffic is not None:
+            from .coupling.traffic import traffic_wind_field
+
+            return traffic_wind_field(self.config, seed, self.base_dir)
+        if self.config.vehicle is None and self.config.bridge is not None:
+            from .bridge.buffeting import bridge_wind_field, modes_for
+
+            field = bridge_wind_field(self.config, seed, modes_for(self.config, self.base_dir))
+            if field is None:
+                raise ConfigError(f"{self.where}: wind.mean_speed: 0; the bridge alone sees no turbulent wind "
+                                  "without a mean wind")
+            return field
         from .vehicle.simulate import wind_field_for
 
-        return wind_field_for(self.config, self.config.seed if seed is None else int(seed))
+        return wind_field_for(self.config, seed)
 
     def road(self, seed: int | None = None) -> RoadGrid:
         """The road realisation a run of the case drives on."""

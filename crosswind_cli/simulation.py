@@ -106,7 +106,7 @@ class RunResult:
 
 
 def simulate(case: CaseConfig, seed: int | None = None, base_dir=None, road_seed: int | None = None,
-             vehicle_acts_on_deck: bool = True) -> RunResult:
+             vehicle_acts_on_deck: bool = True, progress=None) -> RunResult:
     """Run one case: the vehicle on the ground, crossing the case's bridge, or the bridge alone.
 
     Parameters
@@ -122,6 +122,9 @@ def simulate(case: CaseConfig, seed: int | None = None, base_dir=None, road_seed
     vehicle_acts_on_deck : bool
         For a crossing: False keeps everything but the vehicle's action on the bridge (its tyre
         forces, its influence on the deck's wind loads), to isolate what it does to the bridge.
+    progress : callable, optional
+        For traffic: called with (time steps done, time steps) once its config is checked (0)
+        and after every chunk of steps (``cw run``'s progress); other runs do not call it.
 
     Returns
     -------
@@ -137,7 +140,7 @@ def simulate(case: CaseConfig, seed: int | None = None, base_dir=None, road_seed
     if case.traffic is not None:
         from .coupling.traffic import simulate_traffic
 
-        run = simulate_traffic(case, seed, base_dir)
+        run = simulate_traffic(case, seed, base_dir, progress=progress)
         return RunResult(kind="traffic", seed=seed, bridge=run.bridge, iterations=run.iterations, traffic=run)
     if case.vehicle is None:
         from .bridge.buffeting import simulate_bridge

@@ -328,6 +328,35 @@ def modal_system(case: CaseConfig, modes: BridgeModes) -> ModalSystem:
     return ModalSystem(omega, xi, Me, Ce, Ke, np.ascontiguousarray(E), np.asarray(lam, dtype=float))
 
 
+def bridge_wind_field(case: CaseConfig, seed: int, modes: BridgeModes):
+    """The turbulent field the bridge alone is loaded by: along its deck (first to last deck
+    node) over the run and one second more (``cw wind`` of a config without a vehicle writes it).
+
+    Parameters
+    ----------
+    case : CaseConfig
+        A case with a ``bridge`` (``wind.turbulence``, ``wind.mean_speed`` [m/s]).
+    seed : int
+        Seed of the wind's random streams.
+    modes : BridgeModes
+        The bridge's modes (their deck nodes' x [m]).
+
+    Returns
+    -------
+    TurbulentField or None
+        Fluctuations u, w [m/s] along the deck; None without turbulence or mean wind.
+    """
+    if case.wind.turbulence is None or not case.wind.mean_speed > 0:
+        return None
+    x = modes.deck_x
+
+    def rngs():
+        return stream_rng(seed, STREAM_WIND), stream_rng(seed, STREAM_WIND + 100)
+
+    return cached_field(case.wind.turbulence, case.wind.mean_speed, float(x[-1] - x[0]), case.run_duration() + 1.0,
+                        seed, rngs)
+
+
 def simulate_bridge(case: CaseConfig, seed: int | None = None, base_dir=None) -> BridgeRun:
     """The bridge of ``case`` under its wind (mean + turbulence), no vehicle.
 
@@ -358,15 +387,8 @@ def simulate_bridge(case: CaseConfig, seed: int | None = None, base_dir=None) ->
     seed = case.seed if seed is None else int(seed)
     br = case.bridge
     modes = modes_for(case, base_dir)
-    x = modes.deck_x
-    U = case.wind.mean_speed
     duration = case.run_duration()
-    fld = None
-    if case.wind.turbulence is not None and U > 0:
-        def rngs():
-            return stream_rng(seed, STREAM_WIND), stream_rng(seed, STREAM_WIND + 100)
-
-        fld = cached_field(case.wind.turbulence, U, float(x[-1] - x[0]), duration + 1.0, seed, rngs)
+    fld = bridge_wind_field(case, seed, modes)
     loads = deck_wind_loads(case, modes, fld, 0.0, duration)
     phi = np.moveaxis(modes.deck_shapes(), 0, 2)  # (n_deck, 6, n_modes)
     f_wind = modal_loads(loads.nodal, phi)  # (n_tw, n_modes)
@@ -391,6 +413,7 @@ def simulate_bridge(case: CaseConfig, seed: int | None = None, base_dir=None) ->
                                   float(dt), q0, v0, a0, 0.25, 0.5, system.E, al, be)
     else:
         qq, _, _ = modal_newmark(system.omega, system.xi, f, dt, q0, np.zeros_like(q0), 0.25, 0.5)
+    x = modes.deck_x
     mid = int(np.argmin(np.abs(x - 0.5 * (x[0] + x[-1]))))
     resp = phi[mid] @ qq.T  # (6, n_steps)
     return BridgeRun(t=t, midspan_lateral=resp[1], midspan_vertical=resp[2], midspan_torsion=resp[3],

@@ -49,6 +49,23 @@ SetOption = Annotated[
 ConfigArg = Annotated[Path, typer.Argument(help="Case config (YAML).", show_default=False)]
 
 
+class _FolderPath(type(Path())):
+    """An ``-o`` value that names a folder (``out/``, ``.``): kept apart so that
+    :func:`_check_output` refuses it instead of writing a file of the folder's name."""
+
+
+def output_file(value: str) -> Path:
+    """``-o``'s parser for an output *file*: a path ending in a separator names a folder."""
+    if value.endswith(("/", os.sep)) or Path(value).name in ("", ".", ".."):
+        return _FolderPath(value)
+    return Path(value)
+
+
+def _output_option(help_: str):
+    """The ``-o/--output`` option of a command that writes one file (:func:`output_file`)."""
+    return typer.Option("-o", "--output", help=help_, parser=output_file, metavar="<path>")
+
+
 # the choices of the options that take one, as enums so that help and shell completion list them;
 # their values are the library's (tests/cli/test_conventions.py checks them against it)
 class Backend(StrEnum):
@@ -131,6 +148,9 @@ def _check_output(path: Path, inputs=()) -> None:
     import os
     import stat
 
+    if isinstance(path, _FolderPath):
+        raise ConfigError(f"{path}{os.sep if path.name else ''}: output path names a folder, not a file; give the "
+                          "path of the file to write")
     if path.exists() and path.is_dir():
         raise ConfigError(f"{path}: output path is a folder")
     if path.exists() and not stat.S_ISREG(os.stat(path).st_mode):
@@ -245,7 +265,7 @@ def config_show(config: ConfigArg, set_: SetOption = None) -> None:
 
 @app.command()
 @user_errors
-def schema(output: Annotated[Path | None, typer.Option("-o", "--output", help="Write to this file.")] = None) -> None:
+def schema(output: Annotated[Path | None, _output_option("Write to this file.")] = None) -> None:
     """Print the JSON Schema of a config."""
     from ..config.schema import json_schema_text
 
@@ -263,16 +283,34 @@ def schema(output: Annotated[Path | None, typer.Option("-o", "--output", help="W
 @user_errors
 def run(
     config: ConfigArg,
-    output: Annotated[Path, typer.Option("-o", "--output", help="Results file (HDF5).")] = Path("results/run.h5"),
+    output: Annotated[Path, _output_option("Results file (HDF5).")] = Path("results/run.h5"),
     set_: SetOption = None,
+    progress: Annotated[bool, typer.Option("--progress/--no-progress", help="Progress of a traffic run on stderr: "
+                                           "time steps done/total, simulated time, rate and ETA; a bar on a "
+                                           "terminal, else (a batch log) a timestamped line at the start, every "
+                                           "CW_PROGRESS_INTERVAL seconds (30) and at the end. --no-progress keeps "
+                                           "the summary line. (Other runs take seconds and show none.)")] = True,
+    quiet: Annotated[bool, typer.Option("-q", "--quiet", help="No progress and no summary line on stderr (the "
+                                        "summary and 'wrote' on stdout, warnings and errors stay).")] = False,
 ) -> None:
     """Run one simulation and write its full time histories."""
     from ..presentation.text import run_summary
+    from .progress import RunProgress, choose_mode, progress_interval
 
+    interval = progress_interval()  # a bad CW_PROGRESS_INTERVAL is refused before anything
     case = _load(config, set_)
     _check_output(output, _config_inputs(config, case.raw))
     with _output_lock(output):
-        result = case.simulate()
+        bar = None
+        if case.config.traffic is not None:  # (minutes of stepping: shown as a sweep's points are)
+            bar = RunProgress(choose_mode(progress, quiet, sys.stderr), case.config.simulation.time_step,
+                              summary=not quiet, stream=sys.stderr, interval=interval)
+        result = None
+        try:
+            result = case.simulate(progress=None if bar is None else bar.steps)
+        finally:
+            if bar is not None:
+                bar.close(result)
         if result.vehicle is not None and result.status == "failed_numerics":
             raise SimulationError(
                 f"the state became non-finite after t = {result.metrics.end_time:.4g} s (a numerical failure, not an "
@@ -349,7 +387,7 @@ def parse_shard(text: str | None, env=None) -> tuple[int, int] | None:
 @user_errors
 def sweep(
     config: ConfigArg,
-    output: Annotated[Path | None, typer.Option("-o", "--output", help="Results file; default results/<config name>.h5.")] = None,
+    output: Annotated[Path | None, _output_option("Results file; default results/<config name>.h5.")] = None,
     jobs: Annotated[int, typer.Option("-j", "--jobs", help="Parallel workers: N, or 0 / -1 for all cores, -2 for all "
                                       "but one (joblib's convention).")] = 0,
     set_: SetOption = None,
@@ -462,22 +500,25 @@ def _dask_client(address: str | None, scheduler_file: Path | None):
 def merge(
     parts: Annotated[list[Path], typer.Argument(help="Shard files of one sweep (cw sweep --shard I/N).",
                                                show_default=False)],
-    output: Annotated[Path, typer.Option("-o", "--output", help="The merged results file.")] = Path("results/merged.h5"),
+    output: Annotated[Path, _output_option("The merged results file.")] = Path("results/merged.h5"),
 ) -> None:
     """Merge the shard files of one sweep into the file a single run would have written."""
-    from ..results.merge import merge_shards
+    from ..results.merge import merge_shards_counted
 
     _check_output(output, parts)
     with _output_lock(output):
-        n_points = merge_shards(parts, output)
-    typer.echo(f"wrote {output} ({len(parts)} shards, {n_points} points)")
+        counts = merge_shards_counted(parts, output)
+    # counted as cw sweep counts them: the main points, then all with the comparisons' points
+    n_points, n_all = counts.get("points", 0), sum(counts.values())
+    total = f"; {n_all} in all with the comparisons" if n_all != n_points else ""
+    typer.echo(f"wrote {output} ({len(parts)} shards, {n_points} points{total})")
 
 
 @app.command()
 @user_errors
 def wind(
     config: ConfigArg,
-    output: Annotated[Path, typer.Option("-o", "--output", help="Wind-field file (HDF5).")] = Path("results/wind.h5"),
+    output: Annotated[Path, _output_option("Wind-field file (HDF5).")] = Path("results/wind.h5"),
     set_: SetOption = None,
 ) -> None:
     """Generate the turbulent wind field a run of CONFIG drives through (wind.turbulence)."""
@@ -496,7 +537,7 @@ def wind(
 @user_errors
 def road(
     config: ConfigArg,
-    output: Annotated[Path, typer.Option("-o", "--output", help="Road file (HDF5).")] = Path("results/road.h5"),
+    output: Annotated[Path, _output_option("Road file (HDF5).")] = Path("results/road.h5"),
     set_: SetOption = None,
 ) -> None:
     """Generate the road roughness a run of CONFIG drives on."""
@@ -510,10 +551,13 @@ def road(
 @app.command()
 @user_errors
 def vehicles(as_json: Annotated[bool, typer.Option("--json", help="Machine-readable JSON, with every parameter.")] = False,
+             long: Annotated[bool, typer.Option("--long", help="Also where every preset's and coefficient set's "
+                                                "values come from.")] = False,
              ) -> None:
-    """List the packaged vehicle presets (vehicle.source) with their dimensions, their own coefficient sets
-    (aerodynamics) and the sources of both."""
+    """List the packaged vehicle presets (vehicle.source) with their dimensions and their own coefficient sets
+    (aerodynamics); --long adds the sources of both."""
     import json
+    import textwrap
 
     from ..config.catalogue import vehicle_presets
     from ..presentation.tables import format_table
@@ -524,18 +568,31 @@ def vehicles(as_json: Annotated[bool, typer.Option("--json", help="Machine-reada
         return
     rows = [[v["name"], f"{v['total_mass']:.0f}", f"{v['wheelbase']:.2f}", f"{v['track']:.2f}", f"{v['cg_height']:.2f}",
              f"{v['reference_area']:.2f}", f"{v['reference_length']:.2f}",
-             " / ".join(v["aerodynamics"][k]["set"] for k in ("vehicle", "vehicle_on_deck")), v["source"]]
+             " / ".join(v["aerodynamics"][k]["set"] for k in ("vehicle", "vehicle_on_deck"))]
             for v in presets]
     typer.echo(format_table(["preset", "mass [kg]", "wheelbase [m]", "track [m]", "cg height [m]", "area [m^2]",
-                             "length [m]", "aerodynamics (ground / deck)", "source"], rows))
+                             "length [m]", "coefficients (ground/deck)"], rows))
     sets = {}
     for v in presets:
         for entry in v["aerodynamics"].values():
             sets.setdefault(entry["set"], entry["source"])
-    typer.echo("\ncoefficient sets (aerodynamics.vehicle / aerodynamics.vehicle_on_deck when a config names none):")
-    typer.echo(format_table(["set", "source"], [[name, source] for name, source in sets.items()]))
-    typer.echo("a config takes one as `vehicle: {source: NAME}`, or the path of a vehicle file (docs/presets.md); "
-               "`aerodynamics:` keys in the config win over the vehicle's own sets")
+    if long:
+        def sources(title: str, items) -> None:
+            typer.echo(f"\n{title}:")
+            for name, source in items:
+                typer.echo(textwrap.fill(source, width=100, initial_indent=f"  {name}: ", subsequent_indent="    ",
+                                         break_on_hyphens=False))
+
+        sources("sources of the presets", [(v["name"], v["source"]) for v in presets])
+        sources("coefficient sets (aerodynamics.vehicle / aerodynamics.vehicle_on_deck when a config names none)",
+                sets.items())
+    else:
+        typer.echo("\n" + textwrap.fill(f"coefficient sets (aerodynamics.vehicle / aerodynamics.vehicle_on_deck when a "
+                                        f"config names none): {', '.join(sets)}; `cw vehicles --long` gives where "
+                                        "every value comes from", width=100, break_on_hyphens=False))
+    typer.echo(textwrap.fill("a config takes one as `vehicle: {source: NAME}`, or the path of a vehicle file "
+                             "(docs/presets.md); `aerodynamics:` keys in the config win over the vehicle's own sets",
+                             width=100, break_on_hyphens=False))
 
 
 @app.command()
@@ -557,7 +614,8 @@ def plot(
     file: Annotated[Path, typer.Argument(help="A cw results file (HDF5).", show_default=False)],
     output: Annotated[Path, typer.Option("-o", "--output", help="Folder for the PNG figures.")] = Path("results/figures"),
 ) -> None:
-    """Draw PNG figures of a results file (run, sweep, wind or road)."""
+    """Draw PNG figures of a results file (a run, a sweep, a wind field, a road, bridge modes, a bridge run or a
+    traffic run)."""
     from ..plot import plot_file
 
     if output.exists() and not output.is_dir():
@@ -570,7 +628,7 @@ def plot(
 @user_errors
 def bridge_modes_cmd(
     config: ConfigArg,
-    output: Annotated[Path, typer.Option("-o", "--output", help="Modes file (HDF5).")] = Path("results/modes.h5"),
+    output: Annotated[Path, _output_option("Modes file (HDF5).")] = Path("results/modes.h5"),
     count: Annotated[int | None, typer.Option("-n", "--count", help="Modes to compute; default bridge.n_modes.")] = None,
     as_json: Annotated[bool, typer.Option("--json", help="Print a JSON list of {index, frequency_hz, type}.")] = False,
     set_: SetOption = None,
@@ -604,7 +662,7 @@ def bridge_export_cmd(
     config: ConfigArg,
     format_: Annotated[ExportFormat, typer.Option("--format", help="Export format: opensees (a standalone OpenSeesPy "
                                                   "script).")] = ExportFormat.opensees,
-    output: Annotated[Path, typer.Option("-o", "--output", help="Output file.")] = Path("results/model.py"),
+    output: Annotated[Path, _output_option("Output file.")] = Path("results/model.py"),
     count: Annotated[int, typer.Option("-n", "--count", help="Modes the script's eigen analysis computes.")] = 10,
     polar: Annotated[PolarMass, typer.Option("--polar", help="Beams' polar mass in OpenSees.")] = PolarMass.lumped,
     set_: SetOption = None,
@@ -685,7 +743,7 @@ def version() -> None:
 @user_errors
 def aero_fit(
     table: Annotated[Path, typer.Argument(help="CSV table of coefficients (docs/presets.md).", show_default=False)],
-    output: Annotated[Path, typer.Option("-o", "--output", help="Fitted file (YAML).")] = Path("coefficients.yaml"),
+    output: Annotated[Path, _output_option("Fitted file (YAML).")] = Path("coefficients.yaml"),
     model: Annotated[FitModel, typer.Option("--model", help="cubic (C_i against yaw, 4.43) or gaussian (shielding "
                                             "ratios against position, 8.8).")] = FitModel.cubic,
     peaks: Annotated[int, typer.Option("--peaks", help="Gaussian peaks per component (gaussian model).")] = 3,

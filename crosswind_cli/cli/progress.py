@@ -1,4 +1,5 @@
-"""Progress and summary of ``cw sweep`` on stderr.
+"""Progress and summary of ``cw sweep`` (and of ``cw run`` of a traffic config:
+:class:`RunProgress`, time steps in place of points) on stderr.
 
 On a terminal, a live bar (rich): points done / total, rate [points/s], elapsed time and ETA.
 When stderr is not a terminal (a batch job's log, a redirect), plain lines instead, each
@@ -48,10 +49,10 @@ def format_duration(seconds: float | None) -> str:
     return f"{days} d {text}" if days else text
 
 
-def format_rate(rate: float | None) -> str:
-    """Points per second with three significant digits (``? points/s`` when unknown)."""
+def format_rate(rate: float | None, unit: str = "points") -> str:
+    """Points (or ``unit``) per second with three significant digits (``? points/s`` when unknown)."""
     if rate is None or not math.isfinite(rate) or rate < 0:
-        return "? points/s"
+        return f"? {unit}/s"
     if rate >= 100:
         text = f"{rate:.0f}"
     elif rate >= 10:
@@ -60,7 +61,7 @@ def format_rate(rate: float | None) -> str:
         text = f"{rate:.2f}"
     else:
         text = f"{rate:.3g}"
-    return f"{text} points/s"
+    return f"{text} {unit}/s"
 
 
 def rate_and_eta(computed: int, elapsed: float, remaining: int) -> tuple[float | None, float | None]:
@@ -254,11 +255,15 @@ class SweepProgress:
             if self.mode == "lines" and (self._started or self.done):
                 self._line(self.status_text(with_eta=not self.finished))
             if self.summary_enabled and (outcome is not None or self.done):
-                text = self.summary_text(None if outcome is None else failed_points(outcome))
+                text = self.summary_text(self._failed(outcome))
                 if self.mode == "lines":
                     self._line(text)
                 else:
                     self._write(f"{self.label}: {text}\n")
+
+    def _failed(self, outcome: Any) -> int | None:
+        """Failed points of a finished sweep's outcome (None before the end)."""
+        return None if outcome is None else failed_points(outcome)
 
     def summary_text(self, failed: int | None) -> str:
         """``done: 47 points (40 run, 7 resumed from the journal), 1 failed (failed_numerics),
@@ -337,3 +342,91 @@ class SweepProgress:
             self._bar.refresh()
             self._bar.stop()
             self._bar = None
+
+
+class RunProgress(SweepProgress):
+    """Progress of one long run on stderr (``cw run`` of a traffic config, part 15): time steps
+    done / total, the simulated time, the rate [steps/s], elapsed time and ETA, in the modes,
+    at the interval and with the summary line of a sweep's::
+
+        2025-06-01T12:00:00+02:00 cw run: 15000/120000 steps (12%), 15/120 s simulated, 512 steps/s, elapsed 0:00:29, ETA 0:03:25
+
+    :meth:`steps` is the run's ``progress(steps done, steps)`` callback (absolute counts). The
+    display starts with its first call (the run calls it once its config is checked), so that a
+    config refused at the start shows only the error.
+
+    Parameters
+    ----------
+    mode : {"bar", "lines", "off"}
+        As :class:`SweepProgress`.
+    time_step : float
+        The run's time step [s] (the simulated time shown).
+    summary, stream, interval, clock, now, heartbeat, label
+        As :class:`SweepProgress`.
+    """
+
+    def __init__(self, mode: str, time_step: float, summary: bool = True, stream: TextIO | None = None,
+                 interval: float | None = None, clock: Callable[[], float] = time.monotonic,
+                 now: Callable[[], datetime] | None = None, heartbeat: bool = True, label: str = "cw run"):
+        # the bar starts with the first steps (not for a config refused before the run)
+        super().__init__("off" if mode == "bar" else mode, summary=summary, stream=stream, interval=interval,
+                         clock=clock, now=now, heartbeat=heartbeat, label=label)
+        self.mode = mode
+        self.time_step = float(time_step)
+        self._bar_shown = False
+        self._first: tuple[float, int] | None = None  # (clock, steps) at the first chunk's end
+
+    def steps(self, n_done: int, n_total: int) -> None:
+        """``progress(n_done, n_total)``: the run has done ``n_done`` of its ``n_total`` steps."""
+        with self._lock:
+            if self.mode == "bar" and not self._bar_shown:
+                self._bar_shown = True
+                self._start_bar()
+            if int(n_total) != self.total or not self._started:
+                self.set_total(n_total)
+            if n_done > 0 and self._first is None:
+                self._first = (self.clock(), int(n_done))
+            self(max(0, int(n_done) - self.done))
+
+    def stats(self) -> dict[str, Any]:
+        """As :meth:`SweepProgress.stats`; once two chunks are done, the rate (and so the ETA) is
+        the stepping's, from the end of the first chunk (the run's set-up, the bridge's modes
+        and the wind field, precedes it)."""
+        s = super().stats()
+        first = self._first
+        if first is not None and s["done"] > first[1]:
+            spent = self.clock() - first[0]
+            if spent > 0:
+                s["rate"] = (s["done"] - first[1]) / spent
+                s["eta"] = (s["total"] - s["done"]) / s["rate"]
+        return s
+
+    def _failed(self, outcome: Any) -> int | None:
+        return None
+
+    def status_text(self, with_eta: bool = True, compact: bool = False) -> str:
+        """``15000/120000 steps (12%), 15/120 s simulated, 512 steps/s, elapsed 0:00:29, ETA 0:03:25``
+        (``compact``: the bar's, without the commas)."""
+        s = self.stats()
+        pct = f"{100 * s['done'] // s['total']}%" if s["total"] else ""
+        simulated = f"{s['done'] * self.time_step:.4g}/{s['total'] * self.time_step:.4g} s simulated"
+        rate = format_rate(s["rate"], "steps")
+        elapsed = f"elapsed {format_duration(s['elapsed'])}"
+        eta = f"ETA {format_duration(s['eta'])}" if with_eta else ""
+        if compact:
+            return " ".join(p for p in (f"{s['done']}/{s['total']}", pct, simulated, rate, elapsed, eta) if p)
+        head = f"{s['done']}/{s['total']} steps" + (f" ({pct})" if pct else "")
+        return ", ".join(p for p in (head, simulated, rate, elapsed, eta) if p)
+
+    def summary_text(self, failed: int | None) -> str:
+        """``done: 120000 steps (120 s simulated), wall time 0:03:54 (512 steps/s)``;
+        ``stopped after ...`` before the end."""
+        s = self.stats()
+        if self.finished:
+            head = f"done: {s['done']} steps"
+        else:
+            head = f"stopped after {s['done']} of {s['total']} steps"
+        text = f"{head} ({s['done'] * self.time_step:.4g} s simulated), wall time {format_duration(s['elapsed'])}"
+        if s["done"]:
+            text += f" ({format_rate(s['rate'], 'steps')})"
+        return text

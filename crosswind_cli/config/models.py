@@ -22,7 +22,7 @@ from .base import StrictModel, or_string
 from .bridge import BridgeConfig
 from .driver import DriverConfig
 from .towers import TowersConfig
-from .traffic import TrafficConfig
+from .traffic import TYPE_CHECKS, TrafficConfig
 from .units import Speed, from_kmh
 
 # --------------------------------------------------------------------------------------
@@ -512,6 +512,41 @@ class AerodynamicsConfig(StrictModel):
     @classmethod
     def _resolve(cls, value: Any, info: ValidationInfo) -> Any:
         return _load_coefficients(value, info)
+
+
+def check_vehicle_type(ref: str, base_dir=None) -> None:
+    """Check a traffic vehicle type as a run takes it: its parameters (a ``VehicleConfig`` of
+    that source) and the coefficient sets its file names for itself (its ``aerodynamics``, each
+    loaded and validated: a NaN constant, a missing CSV), the checks ``vehicle.source`` gets
+    (part 15). Installed as one of :data:`crosswind_cli.config.traffic.TYPE_CHECKS`, run for
+    every type ``traffic.vehicles[i].type``, a stream's ``mix`` and ``traffic.drivers`` name.
+
+    Raises
+    ------
+    ValueError
+        Naming the type, the key inside it and the problem.
+    """
+    from pydantic import ValidationError
+
+    from .presets import load_vehicle_aerodynamics
+
+    ctx = {"base_dir": base_dir}
+    own = load_vehicle_aerodynamics(ref, base_dir)
+    checks = [("", lambda: VehicleConfig.model_validate({"source": ref}, context=ctx))]
+    if own:
+        checks.append(("aerodynamics.", lambda: AerodynamicsConfig.model_validate(own, context=ctx)))
+    for prefix, validate in checks:
+        try:
+            validate()
+        except ValidationError as exc:
+            problems = []
+            for err in exc.errors():
+                loc = "".join(f"[{p}]" if isinstance(p, int) else f".{p}" for p in err.get("loc", ())).lstrip(".")
+                line = f"{prefix}{loc}: {err.get('msg', 'invalid').removeprefix('Value error, ')}"
+                if "input" in err and not isinstance(err["input"], dict | list):
+                    line += f" (got {err['input']!r})"
+                problems.append(line)
+            raise ValueError(f"vehicle type {ref!r}: " + "; ".join(problems)) from None
 
 
 # --------------------------------------------------------------------------------------
@@ -1017,3 +1052,7 @@ def _check_driver_delay(where: str, driver: DriverConfig, dt: float) -> None:
 def _base_dir(info: ValidationInfo):
     ctx = info.context or {}
     return ctx.get("base_dir")
+
+
+# a traffic type is checked as vehicle.source is (config.traffic cannot import the models it needs)
+TYPE_CHECKS[:] = [c for c in TYPE_CHECKS if getattr(c, "__name__", "") != "check_vehicle_type"] + [check_vehicle_type]

@@ -10,6 +10,7 @@ case's bridge at once in one coupled road vehicle-bridge-wind run
 
 from __future__ import annotations
 
+import math
 from typing import Literal
 
 from pydantic import Field, ValidationInfo, field_validator, model_validator
@@ -33,18 +34,58 @@ class LaneConfig(StrictModel):
     """One traffic lane on the deck."""
 
     offset: float = Field(-11.0, ge=-40, le=40, description="Deck-axis Y of the lane's centre, left positive looking "
-                          "along +X (the wind from the right blows towards +Y) [m].")
+                          "along +X (the wind from the right blows towards +Y). A lane that carries traffic must lie "
+                          "on the deck (|offset| + its widest vehicle's half-width, half_track + 0.2 m, at most half "
+                          "the deck width) and at least 2.5 m and the two widest vehicles' half-widths from every "
+                          "other such lane; checked by `cw validate` [m].")
     direction: Literal["forward", "backward"] = Field(
         "forward", description="Direction of travel: 'forward' along +X (from the deck's first node), 'backward' along -X [-]."
     )
 
 
+TYPE_CHECKS: list = []
+"""Checks of a traffic vehicle type beyond loading it, ``check(ref, base_dir)`` raising
+ValueError: :func:`crosswind_cli.config.models.check_vehicle_type` (its parameters and its own
+coefficient sets, as ``vehicle.source`` is checked), installed by that module, which defines the
+models this one cannot import (it imports this one)."""
+
+
 def _check_type(value: str, info: ValidationInfo) -> str:
-    """A vehicle type must load (a preset or the user's file, relative to the config's folder)."""
+    """A vehicle type must load (a preset or the user's file, relative to the config's folder),
+    with its parameters and its own coefficient sets valid (:data:`TYPE_CHECKS`)."""
     from .presets import load_vehicle_source
 
-    load_vehicle_source(value, (info.context or {}).get("base_dir"))
+    base_dir = (info.context or {}).get("base_dir")
+    load_vehicle_source(value, base_dir)
+    for check in TYPE_CHECKS:
+        check(value, base_dir)
     return value
+
+
+MIN_SPEED_MASS = 1e-3
+"""Least probability a stream's speed distribution must give to its [min, max] (below it the
+rejection draws of :mod:`crosswind_cli.traffic.stream` would take for ever and the speeds would
+all sit at a bound)."""
+
+
+def speed_mass(mean: float, std: float, lo: float, hi: float) -> float:
+    """Probability of N(mean, std) within [lo, hi] [-] (1 for std = 0: the speeds are then the
+    mean clipped to the bounds)."""
+    if std == 0.0:
+        return 1.0
+    return 0.5 * (math.erf((hi - mean) / (std * math.sqrt(2.0))) - math.erf((lo - mean) / (std * math.sqrt(2.0))))
+
+
+def speed_mass_problem(mean: float, std: float, lo: float, hi: float) -> str | None:
+    """Why a speed distribution cannot be drawn from (too little mass in [lo, hi]), or None;
+    speeds in m/s, the message also in km/h."""
+    mass = speed_mass(mean, std, lo, hi)
+    if mass >= MIN_SPEED_MASS:
+        return None
+    return (f"a normal distribution of mean {mean:g} m/s ({mean * 3.6:.4g} km/h) and std {std:g} m/s "
+            f"({std * 3.6:.4g} km/h) has almost no mass ({mass:.2g}, less than {MIN_SPEED_MASS:g}) in [min, max] = "
+            f"[{lo:g}, {hi:g}] m/s ([{lo * 3.6:.4g}, {hi * 3.6:.4g}] km/h); move the mean into the bounds or widen "
+            "them")
 
 
 def _thesis_lanes() -> list[LaneConfig]:
@@ -60,7 +101,10 @@ class TrafficVehicle(StrictModel):
     speed: Speed = Field(from_kmh(60.0), gt=0.0, le=60.0, description="Constant forward speed [m/s]; accepts "
                          "'80 km/h'.")
     start_time: float = Field(0.0, ge=0, description="When the vehicle starts at its road's start, "
-                              "bridge.crossing.approach_length before the deck's end it meets first [s].")
+                              "bridge.crossing.approach_length before the deck's end it meets first. It keeps its "
+                              "speed, so it must stay at least the lane's minimum headway (the stream's min_headway, "
+                              "else 1.5 s) and half the two lengths + 2 m behind the vehicle ahead of it in its lane "
+                              "all along its road; a stream makes room for it [s].")
     driver: DriverConfig | None = Field(None, description="Its driver; null for the case's `driver` (units per key).")
 
     @field_validator("type")
@@ -81,6 +125,9 @@ class SpeedDistribution(StrictModel):
     def _bounds(self):
         if not self.min <= self.max:
             raise ValueError(f"min {self.min:g} m/s is above max {self.max:g} m/s")
+        problem = speed_mass_problem(self.mean, self.std, self.min, self.max)
+        if problem is not None:
+            raise ValueError(problem)
         return self
 
 
@@ -91,11 +138,23 @@ class LaneStreamConfig(StrictModel):
     flow: float = Field(1000.0, gt=0, le=3000, description="Flow [vehicles/h].")
     mix: dict[str, float] = Field(
         default_factory=lambda: {"two_axle_lorry": 1.0}, min_length=1,
-        description="Vehicle type (preset or file) to its share of the traffic, normalised [-].",
+        description="Vehicle type (preset or file) to its share of the traffic: positive finite relative weights, "
+        "normalised (divided by their largest first where their sum would overflow, so 1e308 and 1e308 are half "
+        "and half) [-].",
     )
     speed: SpeedDistribution = Field(default_factory=SpeedDistribution, description="Desired speeds (m/s per key).")
     min_headway: float = Field(1.5, ge=0, le=60, description="Smallest time headway between two vehicles of the lane "
-                               "anywhere on its road [s].")
+                               "anywhere on its road, the stream's and the listed ones (traffic.vehicles) alike; "
+                               "vehicles must also stay half their two lengths + 2 m apart (refused otherwise) [s].")
+
+    @field_validator("mix", mode="before")
+    @classmethod
+    def _no_yes_no_shares(cls, value):
+        if isinstance(value, dict):
+            for name, share in value.items():
+                if isinstance(share, bool):
+                    raise ValueError(f"{name}: {str(share).lower()} is a yes/no, not a number; give a share")
+        return value
 
     @field_validator("mix")
     @classmethod
@@ -125,7 +184,10 @@ class TrafficConfig(StrictModel):
                                     description="The deck's lanes; by default the thesis deck's four (Lane 1 at "
                                     "-11.0 m and Lane 2 at -7.25 m forward, Lanes 3 and 4 at 7.25 m and 11.0 m "
                                     "backward) (units per key).")
-    vehicles: list[TrafficVehicle] = Field(default_factory=list, description="Explicit vehicles (units per key).")
+    vehicles: list[TrafficVehicle] = Field(default_factory=list, description="Explicit vehicles, each at its own "
+                                           "constant speed; two in one lane must keep the lane's headway all along "
+                                           "their road (`cw validate` refuses one that would drive into another) "
+                                           "(units per key).")
     stream: TrafficStreamConfig | None = Field(None, description="Random streams; null for none (units per key).")
     drivers: dict[str, DriverConfig] = Field(
         default_factory=dict, description="Driver per vehicle type (a preset or file name as in the mix): e.g. "
@@ -146,8 +208,10 @@ class TrafficConfig(StrictModel):
     midspan_half_length: float = Field(50.0, gt=0, le=1e4, description="Half-length of the midspan window of the "
                                        "verdicts, around the deck's middle [m].")
     max_memory_gb: float = Field(8.0, gt=0, le=1e4, description="Most memory the vehicles' full-rate histories may "
-                                 "take at once, estimated before the run (refused beyond, with the estimate) [GB].")
-    max_vehicles: int = Field(2000, ge=1, le=100_000, description="Most vehicles a run may carry (refused beyond, "
+                                 "take at once, estimated from the planned vehicles by `cw validate` and before the "
+                                 "run does any work (refused beyond, with the estimate) [GB].")
+    max_vehicles: int = Field(2000, ge=1, le=100_000, description="Most vehicles a run may carry, counted from the "
+                              "planned vehicles by `cw validate` and before the run does any work (refused beyond, "
                               "with the count) [-].")
 
     @field_validator("drivers")
@@ -185,5 +249,6 @@ class TrafficConfig(StrictModel):
         return self
 
 
-__all__ = ["LaneConfig", "LaneStreamConfig", "SpeedDistribution", "THESIS_LANES", "TrafficConfig",
+__all__ = ["LaneConfig", "LaneStreamConfig", "MIN_SPEED_MASS", "SpeedDistribution", "THESIS_LANES", "TYPE_CHECKS",
+           "TrafficConfig", "speed_mass", "speed_mass_problem",
            "TrafficStreamConfig", "TrafficVehicle"]

@@ -79,6 +79,9 @@ class PlannedVehicle:
         A stream vehicle driving at the speed of the one ahead (``traffic.stream``).
     driver : DriverConfig or None
         Its driver, None for the case's.
+    where : str
+        The config key it comes from (``traffic.vehicles[i]`` or ``traffic.stream.lanes[j]``),
+        for messages.
     """
 
     type: str
@@ -89,6 +92,7 @@ class PlannedVehicle:
     source: str = "list"
     platooned: bool = False
     driver: object = None
+    where: str = ""
 
 
 @dataclass
@@ -168,12 +172,15 @@ def plan_traffic(case: CaseConfig, seed: int, deck_length: float) -> list[Planne
     Returns
     -------
     list of PlannedVehicle
-        Sorted by entry time, then lane; entry times on the time step grid.
+        Sorted by entry time, then lane (a listed vehicle before a stream's at the same
+        time); entry times on the time step grid. A stream makes room for the listed vehicles
+        of its lane (``generate_stream``'s ``fixed``).
 
     Raises
     ------
     ConfigError
-        If a stream cannot be generated or there are more than ``traffic.max_vehicles``.
+        If a listed vehicle starts after the run, a stream cannot be generated or there are
+        more than ``traffic.max_vehicles``.
     """
     tr = case.traffic
     dt = case.simulation.time_step
@@ -184,34 +191,385 @@ def plan_traffic(case: CaseConfig, seed: int, deck_length: float) -> list[Planne
             raise ConfigError(f"traffic.vehicles[{i}].start_time: {v.start_time:g} s is not within the run "
                               f"(simulation.duration {duration:g} s)")
         out.append(PlannedVehicle(type=v.type, lane=v.lane, direction=_direction(tr, v.lane), speed=v.speed,
-                                  entry_time=v.start_time,
+                                  entry_time=v.start_time, where=f"traffic.vehicles[{i}]",
                                   driver=v.driver if v.driver is not None else tr.drivers.get(v.type)))
     if tr.stream is not None:
         lanes = [LaneStream(flow=s.flow, speed_mean=s.speed.mean, speed_std=s.speed.std, speed_min=s.speed.min,
                             speed_max=s.speed.max, mix=dict(s.mix), min_headway=s.min_headway) for s in tr.stream.lanes]
         arrivals = tr.stream.duration if tr.stream.duration is not None else duration
+        # the listed vehicles of a stream's lane keep their speed: the stream makes room for them
+        fixed = [[(round(v.start_time / dt) * dt, v.speed) for v in tr.vehicles if v.lane == s.lane]
+                 for s in tr.stream.lanes]
         try:
             st = generate_stream(lanes, arrivals, road_length_of(case, deck_length), seed,
-                                 keys=[s.lane for s in tr.stream.lanes])
+                                 keys=[s.lane for s in tr.stream.lanes], fixed=fixed)
         except ValueError as exc:
-            raise ConfigError(f"traffic.stream: {exc}") from None
+            raise ConfigError(f"traffic.stream.{exc}" if str(exc).startswith("lanes[") else
+                              f"traffic.stream: {exc}") from None
         for k in range(len(st)):
             lane = tr.stream.lanes[int(st.lane[k])].lane
             out.append(PlannedVehicle(type=str(st.vehicle_type[k]), lane=lane, direction=_direction(tr, lane),
                                       speed=float(st.speed[k]), entry_time=float(st.entry_time[k]), source="stream",
-                                      platooned=bool(st.platooned[k]), driver=tr.drivers.get(str(st.vehicle_type[k]))))
+                                      platooned=bool(st.platooned[k]), driver=tr.drivers.get(str(st.vehicle_type[k])),
+                                      where=f"traffic.stream.lanes[{int(st.lane[k])}]"))
     for v in out:
         v.entry_time = round(v.entry_time / dt) * dt
     out = [v for v in out if v.entry_time < duration]
     out.sort(key=lambda v: (v.entry_time, v.lane))
     if len(out) > tr.max_vehicles:
-        raise ConfigError(f"traffic: {len(out)} vehicles enter within the run; traffic.max_vehicles is "
+        raise ConfigError(f"traffic.max_vehicles: {len(out)} vehicles enter within the run; traffic.max_vehicles is "
                           f"{tr.max_vehicles} (raise it, or shorten simulation.duration / the flows)")
     return out
 
 
 def _direction(tr, lane: int) -> int:
     return 1 if tr.lanes[lane - 1].direction == "forward" else -1
+
+
+MIN_LANE_SPACING = 2.5
+"""Least distance between the centres of two lanes that carry traffic [m] (a lane narrower
+than a vehicle cannot be driven; 2.5 m is about the widest vehicle's 2.55 m of EU Directive
+96/53/EC and the narrowest lane of road design). Lanes must also be at least the two widest
+vehicles' half-widths apart (:data:`BODY_MARGIN`)."""
+
+BODY_MARGIN = 0.2
+"""How far a vehicle's body reaches past its tyres' centre lines [m]: its half-width is taken
+as ``half_track`` + 0.2 m (half a tyre's width and the body's overhang; the lorry's 1.1 m
+half-track gives 2.6 m, about the 2.55 m of a real lorry)."""
+
+LIST_MIN_HEADWAY = 1.5
+"""Least time headway between two listed vehicles of a lane without a stream [s] (a stream's
+lane: its ``min_headway``), as the streams' default."""
+
+MIN_GAP = 2.0
+"""Least distance between two vehicles of a lane, bumper to bumper [m]: their cgs at least half
+their two lengths (``reference_length``) and 2 m apart anywhere on the road."""
+
+
+def vehicle_reach(params) -> float:
+    """How far a vehicle's tyres reach from its cg along the road, plus 5 m [m]: the road it
+    needs behind its start and past its end."""
+    return max(params.cg_to_front_axle, params.cg_to_rear_axle) + params.tyre_radius + 5.0
+
+
+def deck_geometry(case: CaseConfig, base_dir=None) -> tuple[float, float, str]:
+    """The deck's length (its first to its last node) and width B, from the bridge's geometry
+    alone: the generated layout, the FE file or the modes file read, no modes solved.
+
+    Returns
+    -------
+    (float, float, str)
+        Length [m], width [m] and where the width comes from (for messages).
+    """
+    model = case.bridge.model
+    if model.kind == "modes_file":
+        from ..bridge.user_files import read_modes_file
+
+        x = read_modes_file(model, 1, base_dir).deck_x
+        width, where = model.deck_width, "bridge.model.deck_width"
+    elif model.kind == "fe_file":
+        from ..bridge.user_files import read_fe_file
+
+        layout, width = read_fe_file(model, base_dir)
+        x, where = layout.deck_x, f"the deck_width of {model.path}"
+    else:
+        from ..bridge.generator import cable_stayed_layout
+
+        x = cable_stayed_layout(model).deck_x
+        width, where = model.deck.width, "bridge.model.deck.width"
+    return float(x[-1] - x[0]), float(width), where
+
+
+def history_rows(plans: list[PlannedVehicle], finish: float, dt: float, n_steps: int) -> np.ndarray:
+    """Rows of each vehicle's full-rate output array: its steps from entry to the end of its
+    road (``finish`` [m] at its speed) or of the run, and its start."""
+    rows = np.zeros(len(plans), dtype=np.int64)
+    for iv, pv in enumerate(plans):
+        entry_step = int(round(pv.entry_time / dt))
+        rows[iv] = min(n_steps - entry_step, int(math.ceil(finish / (pv.speed * dt))) + 2) + 1
+    return rows
+
+
+@dataclass
+class TrafficCheck:
+    """What :func:`check_traffic` found: the planned vehicles and the run's size.
+
+    Attributes
+    ----------
+    plans : list of PlannedVehicle
+        The vehicles (:func:`plan_traffic`).
+    deck_length, deck_width : float
+        The deck's [m].
+    n_steps : int
+        Time steps of the run [-].
+    rows : ndarray of int
+        Rows of each vehicle's full-rate history [-].
+    peak_bytes : float
+        Most memory their histories take at once [bytes] (:func:`peak_history_bytes`).
+    """
+
+    plans: list[PlannedVehicle]
+    deck_length: float
+    deck_width: float
+    n_steps: int
+    rows: np.ndarray
+    peak_bytes: float
+
+    def describe(self, case: CaseConfig) -> str:
+        """``traffic, 139 vehicles on 4 lanes, histories at most 2.8 GB (traffic.max_memory_gb 8)``."""
+        lanes = len({pv.lane for pv in self.plans})
+        return (f"traffic, {len(self.plans)} vehicles on {lanes} lanes, {self.n_steps} steps, histories at most "
+                f"{self.peak_bytes / 1e9:.2g} GB (traffic.max_memory_gb {case.traffic.max_memory_gb:g})")
+
+
+def check_traffic(case: CaseConfig, seed: int, base_dir=None) -> TrafficCheck:
+    """Everything about a traffic run that its config decides, checked before any work: what
+    ``cw validate`` checks and what :func:`simulate_traffic` checks first (part 15).
+
+    In order: the time steps (``bridge.time_step`` = ``simulation.time_step``; no wind onset or
+    ramp); the deck's geometry (:func:`deck_geometry`); every vehicle type's parameters; the lanes
+    that carry traffic (each vehicle on the deck, ``|offset|`` + its half-width at most half the
+    deck width; two lanes' centres at least :data:`MIN_LANE_SPACING` and their widest vehicles'
+    half-widths apart); the approach, the road and the wind field long enough; the planned
+    vehicles (:func:`plan_traffic`: start times, streams, ``traffic.max_vehicles``); no vehicle
+    within the minimum headway of the one ahead in its lane anywhere on its road
+    (:data:`LIST_MIN_HEADWAY` or the lane's stream's ``min_headway``, and :data:`MIN_GAP`);
+    the vehicles' histories within ``traffic.max_memory_gb``; the time step within each type's
+    RK4 stability limit (at its lowest and highest planned speed).
+
+    Parameters
+    ----------
+    case : CaseConfig
+        A case with ``bridge`` and ``traffic``.
+    seed : int
+        The run's seed (the streams' draws).
+    base_dir : str or Path, optional
+        Folder relative file paths are taken from.
+
+    Returns
+    -------
+    TrafficCheck
+
+    Raises
+    ------
+    ConfigError
+        Naming the key(s) and the problem.
+    """
+    br = case.bridge
+    cr = br.crossing
+    tr = case.traffic
+    dt = case.simulation.time_step
+    if abs(br.time_step - dt) > 1e-12:
+        raise ConfigError(f"bridge.time_step ({br.time_step:g} s) must equal simulation.time_step ({dt:g} s) for "
+                          "traffic: the vehicles and the bridge are iterated within every step")
+    if case.wind.onset != 0.0 or case.wind.ramp_time != 0.0:
+        raise ConfigError("wind.onset, wind.ramp_time: traffic needs the full mean wind from t = 0 (the bridge starts "
+                          "in its static equilibrium under it); set both 0")
+    duration = case.simulation.duration
+    n_steps = int(round(duration / dt))
+    length, width, width_where = deck_geometry(case, base_dir)
+    a = cr.approach_length
+    mirror = 2.0 * a + length
+    turb = case.wind.turbulence
+    if turb is not None:
+        extent = _field_extent(case, mirror, duration)
+        if extent[0] < mirror or extent[1] < duration:
+            raise ConfigError(f"wind.turbulence: the field ({extent[0]:g} m, {extent[1]:g} s) does not cover the "
+                              f"traffic's road and run ({mirror:.1f} m, {duration:g} s); raise length/duration or "
+                              "leave them null")
+    params = _type_parameters(case, base_dir)
+    _check_lanes(case, params, width, width_where)
+    finish = road_length_of(case, length)
+    for name, vp in params.items():
+        reach = vehicle_reach(vp)
+        if a < reach:
+            raise ConfigError(f"bridge.crossing.approach_length: {a:g} m is shorter than the reach {reach:.1f} m of "
+                              f"{name}; every vehicle must start on the approach road")
+        if case.road.kind != "smooth":
+            dx = case.road.grid_spacing
+            end_x = dx * (int(round(case.road.length / dx)) - 1)
+            if end_x < finish + reach:
+                raise ConfigError(f"road.length: the road ends at {end_x:.1f} m, before the end of a traffic "
+                                  f"vehicle's run at {finish + reach:.1f} m (approach + deck + traffic.exit_length + "
+                                  f"the reach of {name}); lengthen road.length")
+    plans = plan_traffic(case, seed, length)
+    _check_headways(case, plans, params, finish)
+    rows = history_rows(plans, finish, dt, n_steps)
+    entry = np.array([int(round(pv.entry_time / dt)) for pv in plans], dtype=np.int64)
+    peak = peak_history_bytes(entry, rows, n_steps)
+    if peak > tr.max_memory_gb * 1e9:
+        raise ConfigError(f"traffic.max_memory_gb: the vehicles' histories would take {peak / 1e9:.3g} GB at once "
+                          f"({len(plans)} vehicles, {L.N_OUT * 8} bytes per vehicle and step); raise the limit "
+                          f"({tr.max_memory_gb:g} GB), or shorten the run or the flows")
+    _check_time_steps(case, base_dir, plans, mirror, length)
+    return TrafficCheck(plans=plans, deck_length=length, deck_width=width, n_steps=n_steps, rows=rows,
+                        peak_bytes=peak)
+
+
+def _field_extent(case: CaseConfig, mirror: float, duration: float) -> tuple[float, float]:
+    """The wind field's length and duration: both approaches and the deck, the whole run (or
+    the extent the config gives)."""
+    turb = case.wind.turbulence
+    need = (mirror + FIELD_MARGIN, duration + 1.0)
+    return (turb.length if turb.length is not None else need[0],
+            turb.duration if turb.duration is not None else need[1])
+
+
+def traffic_wind_field(case: CaseConfig, seed: int, base_dir=None, modes=None):
+    """The turbulent field a traffic run drives through and loads its bridge with: both
+    approaches and the deck, the whole run (or the extent the config gives); ``cw wind`` of a
+    traffic config writes it.
+
+    Parameters
+    ----------
+    case : CaseConfig
+        A case with ``traffic`` and a ``bridge``.
+    seed : int
+        Seed of the wind's random streams.
+    base_dir : str or Path, optional
+        Folder relative bridge-file paths are taken from.
+    modes : BridgeModes, optional
+        The bridge's modes (solved when not given).
+
+    Returns
+    -------
+    TurbulentField or None
+        Fluctuations u, w [m/s] along the traffic's road; None without turbulence.
+    """
+    if case.wind.turbulence is None:
+        return None
+    modes = modes_for(case, base_dir) if modes is None else modes
+    mirror = 2.0 * case.bridge.crossing.approach_length + float(modes.deck_x[-1] - modes.deck_x[0])
+    return cached_wind_field(case, seed, *_field_extent(case, mirror, case.simulation.duration))
+
+
+def _lane_types(case: CaseConfig) -> dict[int, dict[str, str]]:
+    """Per lane that carries traffic, the types that may drive in it and where the config puts
+    them there (the listed vehicles and the stream's mix)."""
+    tr = case.traffic
+    used: dict[int, dict[str, str]] = {}
+    for i, v in enumerate(tr.vehicles):
+        used.setdefault(v.lane, {}).setdefault(v.type, f"traffic.vehicles[{i}]")
+    if tr.stream is not None:
+        for j, s in enumerate(tr.stream.lanes):
+            for name in s.mix:
+                used.setdefault(s.lane, {}).setdefault(name, f"traffic.stream.lanes[{j}].mix")
+    return used
+
+
+def _type_parameters(case: CaseConfig, base_dir) -> dict:
+    """Each vehicle type the traffic may carry, to its parameters."""
+    out = {}
+    for types in _lane_types(case).values():
+        for name, where in types.items():
+            if name not in out:
+                try:
+                    out[name] = VehicleConfig.model_validate({"source": name},
+                                                             context={"base_dir": base_dir}).parameters
+                except ValueError as exc:  # (a pydantic ValidationError is one; config validation reports it first)
+                    raise ConfigError(f"{where}: vehicle type {name!r}: {exc}") from None
+    return out
+
+
+def _check_lanes(case: CaseConfig, params: dict, width: float, width_where: str) -> None:
+    """The lanes that carry traffic lie on the deck and apart (:func:`check_traffic`)."""
+    tr = case.traffic
+    used = _lane_types(case)
+    widest = {}
+    for lane, types in used.items():
+        name = max(types, key=lambda t: params[t].half_track)
+        widest[lane] = (params[name].half_track + BODY_MARGIN, name, types[name])
+    half = 0.5 * width
+    for lane in sorted(used):
+        off = tr.lanes[lane - 1].offset
+        hw, name, where = widest[lane]
+        if abs(off) + hw > half + 1e-9:
+            raise ConfigError(
+                f"traffic.lanes[{lane - 1}].offset: {off:g} m puts lane {lane}'s {name} ({where}; half-width "
+                f"{hw:.2f} m, its half_track + {BODY_MARGIN:g} m) beyond the deck's edge at {half:g} m from its axis "
+                f"({width_where} {width:g} m); a lane's vehicles must be on the deck, |offset| + their half-width at "
+                "most half the deck width")
+    lanes = sorted(used)
+    for ia, la in enumerate(lanes):
+        for lb in lanes[ia + 1:]:
+            ya, yb = tr.lanes[la - 1].offset, tr.lanes[lb - 1].offset
+            need = max(MIN_LANE_SPACING, widest[la][0] + widest[lb][0])
+            if abs(ya - yb) < need - 1e-9:
+                raise ConfigError(
+                    f"traffic.lanes[{la - 1}].offset, traffic.lanes[{lb - 1}].offset: lanes {la} ({ya:g} m, "
+                    f"{tr.lanes[la - 1].direction}) and {lb} ({yb:g} m, {tr.lanes[lb - 1].direction}) both carry "
+                    f"traffic {abs(ya - yb):g} m apart, less than {need:.3g} m (at least {MIN_LANE_SPACING:g} m and "
+                    f"the half-widths of their widest vehicles, {widest[la][1]} {widest[la][0]:.2f} m and "
+                    f"{widest[lb][1]} {widest[lb][0]:.2f} m): their vehicles would overlap; move a lane")
+
+
+def _describe(pv: PlannedVehicle) -> str:
+    return pv.where if pv.source == "list" else f"the {pv.type} of {pv.where} entering at {pv.entry_time:.3f} s"
+
+
+def _check_headways(case: CaseConfig, plans: list[PlannedVehicle], params: dict, road_length: float) -> None:
+    """No vehicle comes within the minimum headway of the one ahead in its lane anywhere on its
+    road (:func:`check_traffic`): at constant speeds the time headway at a point of the road,
+    h(x) = h(0) + x (1/v_follower - 1/v_leader), is linear in x, so the road's start and end
+    decide; and the follower is v_leader h(x) behind when it is at x."""
+    tr = case.traffic
+    dt = case.simulation.time_step
+    tol = dt * (1.0 + 1e-9) + 1e-12  # (entry times are rounded to the time step grid)
+    streams = {s.lane: (j, s) for j, s in enumerate(tr.stream.lanes)} if tr.stream is not None else {}
+    by_lane: dict[int, list[PlannedVehicle]] = {}
+    for pv in plans:
+        by_lane.setdefault(pv.lane, []).append(pv)
+    for lane, vs in by_lane.items():
+        if lane in streams:
+            j, s = streams[lane]
+            h_min, h_key = s.min_headway, f"traffic.stream.lanes[{j}].min_headway"
+            h_text = f"the lane's minimum headway, {h_key} = {h_min:g} s"
+        else:
+            h_min, h_key = LIST_MIN_HEADWAY, ""
+            h_text = f"the minimum headway of listed vehicles in a lane without a stream, {h_min:g} s"
+        for lead, fol in zip(vs, vs[1:], strict=False):
+            d_min = 0.5 * (params[lead.type].reference_length + params[fol.type].reference_length) + MIN_GAP
+            need = max(h_min, d_min / lead.speed)
+            why = (h_text if need == h_min else f"{d_min:.3g} m cg to cg, half their lengths and {MIN_GAP:g} m, at "
+                   f"its {lead.speed * 3.6:.4g} km/h")
+            h0 = fol.entry_time - lead.entry_time
+            slope = 1.0 / fol.speed - 1.0 / lead.speed
+            h1 = h0 + road_length * slope
+            if h0 >= need - tol and h1 >= need - tol:
+                continue
+            head = f"{fol.where}: " + ("" if fol.source == "list" else
+                                        f"the {fol.type} entering at {fol.entry_time:.3f} s ")
+            if h0 < need - tol:
+                what = (f"{head}enters lane {lane} {h0:.3g} s after {_describe(lead)}, less than the {need:.3g} s it "
+                        f"must keep behind it ({why})")
+            else:
+                x = (h0 - need) / -slope
+                what = (f"{head}enters lane {lane} {h0:.3g} s behind {_describe(lead)}, at {fol.speed * 3.6:.4g} km/h "
+                        f"against its {lead.speed * 3.6:.4g} km/h, and would come within {need:.3g} s of it ({why}) "
+                        f"{x:.1f} m into its road of {road_length:.1f} m (at {fol.entry_time + x / fol.speed:.2f} s)")
+            if fol.source == "list":
+                advice = ("listed vehicles keep their speed (a stream's vehicles make room for them), so give it a "
+                          "later start_time, another speed or another lane")
+            elif lead.source == "list":
+                advice = f"give {lead.where} another start_time, speed or lane, or raise {h_key}"
+            else:
+                advice = (f"raise {h_key} or the lane's speed.min (a stream keeps min_headway between its vehicles, "
+                          "which at a low speed is less than their length)")
+            raise ConfigError(f"{what}; {advice}")
+
+
+def _check_time_steps(case: CaseConfig, base_dir, plans: list[PlannedVehicle], mirror: float, length: float) -> None:
+    """The time step within the RK4 stability limit of each type and direction at its lowest
+    and highest planned speed (the limit barely depends on the speed: the stiffest mode is a
+    wheel's lateral motion on its suspension; packing the vehicles checks each at its speed)."""
+    cases_for = _VehicleCases(case, base_dir, mirror, length)
+    groups: dict = {}
+    for pv in plans:
+        groups.setdefault((pv.type, pv.direction), []).append(pv)
+    for group in groups.values():
+        lo, hi = min(group, key=lambda v: v.speed), max(group, key=lambda v: v.speed)
+        for pv in {id(lo): lo, id(hi): hi}.values():
+            check_time_step(cases_for.get(pv), where=f"{_describe(pv)} ({pv.type}, {pv.speed * 3.6:.4g} km/h)")
 
 
 def lane_road_seed(seed: int, lane: int) -> int:
@@ -359,7 +717,8 @@ def simulate_traffic(case: CaseConfig, seed: int, base_dir=None, progress=None) 
     base_dir : str or Path, optional
         Folder relative file paths are taken from.
     progress : callable, optional
-        Called with (steps done, steps) after every chunk.
+        Called with (steps done, steps): (0, steps) once the config is checked, then after
+        every chunk.
 
     Returns
     -------
@@ -369,8 +728,11 @@ def simulate_traffic(case: CaseConfig, seed: int, base_dir=None, progress=None) 
     Raises
     ------
     ConfigError
-        If the time steps differ, the wind has an onset or ramp, the road is too short for a
-        lane, a vehicle's time step is beyond its RK4 stability limit, or a stream cannot be drawn.
+        Before any work, for anything the config decides (:func:`check_traffic`: the time
+        steps, the wind's onset, the lanes on the deck and apart, the approach, road and wind
+        field too short, the start times and headways, the streams, the vehicle count and the
+        memory, the time step against the RK4 stability limit); or, packing the vehicles, a
+        vehicle's time step beyond its limit at its own speed.
     CouplingError
         If a step's vehicle-bridge iteration does not converge.
 
@@ -380,44 +742,25 @@ def simulate_traffic(case: CaseConfig, seed: int, base_dir=None, progress=None) 
     6.6 (the tyres on the deck), for many vehicles; 4.6.1 and 8.5 (the verdicts) and 4.6.2 (the
     comfort) per vehicle.
     """
-    br = case.bridge
-    cr = br.crossing
+    checked = check_traffic(case, seed, base_dir)  # everything the config decides, before any work
+    if progress is not None:
+        progress(0, checked.n_steps)  # (a progress display starts once the config is found good)
+    cr = case.bridge.crossing
     tr = case.traffic
     dt = case.simulation.time_step
-    if abs(br.time_step - dt) > 1e-12:
-        raise ConfigError(f"bridge.time_step ({br.time_step:g} s) must equal simulation.time_step ({dt:g} s) for "
-                          "traffic: the vehicles and the bridge are iterated within every step")
-    if case.wind.onset != 0.0 or case.wind.ramp_time != 0.0:
-        raise ConfigError("wind.onset, wind.ramp_time: traffic needs the full mean wind from t = 0 (the bridge starts "
-                          "in its static equilibrium under it); set both 0")
     duration = case.simulation.duration
-    n_steps = int(round(duration / dt))
+    n_steps = checked.n_steps
     modes = modes_for(case, base_dir)
     deck_x = np.ascontiguousarray(modes.deck_x - modes.deck_x[0], dtype=float)
     length = float(deck_x[-1])
     a = cr.approach_length
     mirror = 2.0 * a + length
-    plans = plan_traffic(case, seed, length)
-    field_ = None
-    turb = case.wind.turbulence
-    if turb is not None:  # both approaches and the deck, the whole run (or the extent the config gives)
-        need = (mirror + FIELD_MARGIN, duration + 1.0)
-        extent = (turb.length if turb.length is not None else need[0],
-                  turb.duration if turb.duration is not None else need[1])
-        if extent[0] < mirror or extent[1] < duration:
-            raise ConfigError(f"wind.turbulence: the field ({extent[0]:g} m, {extent[1]:g} s) does not cover the "
-                              f"traffic's road and run ({mirror:.1f} m, {duration:g} s); raise length/duration or "
-                              "leave them null")
-        field_ = cached_wind_field(case, seed, *extent)
+    plans = checked.plans
+    field_ = traffic_wind_field(case, seed, base_dir, modes)
     b = bridge_arrays(case, modes, field_, a, duration, dt)
     wind_fwd = build_wind_input(case.wind, field_)
     wind_bwd = mirrored_wind(wind_fwd, mirror)
     pk = _pack(case, seed, base_dir, plans, wind_fwd, wind_bwd, deck_x, mirror, length, n_steps)
-    peak = peak_history_bytes(pk.vint[:, K.V_ENTRY], pk.rows, n_steps)
-    if peak > tr.max_memory_gb * 1e9:
-        raise ConfigError(f"traffic.max_memory_gb: the vehicles' histories would take {peak / 1e9:.1f} GB at once "
-                          f"({len(plans)} vehicles, {L.N_OUT * 8} bytes per vehicle and step); raise the limit, or "
-                          "shorten the run or the flows")
 
     from numba.typed import List
 
@@ -536,17 +879,9 @@ def _pack(case, seed, base_dir, plans, wind_fwd, wind_bwd, deck_x, mirror, lengt
         cv = cases_for.get(pv)
         cases.append(cv)
         vp = cv.vehicle.parameters
-        reach = max(vp.cg_to_front_axle, vp.cg_to_rear_axle) + vp.tyre_radius + 5.0
+        reach = vehicle_reach(vp)  # (the approach and the road are long enough: check_traffic)
         reach_max = max(reach_max, reach)
-        if a < reach:
-            raise ConfigError(f"bridge.crossing.approach_length: {a:g} m is shorter than the reach {reach:.1f} m of "
-                              f"{pv.type}; every vehicle must start on the approach road")
         geom = geoms[pv.lane - 1]
-        end_x = geom[0] + geom[1] * (roads[pv.lane - 1].shape[1] - 1)
-        if case.road.kind != "smooth" and end_x < finish + reach:
-            raise ConfigError(f"road.length: the road ends at {end_x:.1f} m, before the end of a traffic vehicle's run "
-                              f"at {finish + reach:.1f} m (approach + deck + traffic.exit_length + the vehicle's "
-                              "reach); lengthen road.length")
         wind = wind_fwd if pv.direction > 0 else wind_bwd
         p = pack_parameters(cv, wind)
         p[L.P_ROAD: L.P_ROAD + L.N_ROAD_GEOM] = geom
@@ -585,7 +920,7 @@ def _pack(case, seed, base_dir, plans, wind_fwd, wind_bwd, deck_x, mirror, lengt
         vflt[iv, K.F_REACH] = reach
         vflt[iv, K.F_FINISH] = finish
         vflt[iv, K.F_SEG_LEN] = seg_len
-        rows[iv] = min(n_steps - entry_step, int(math.ceil(finish / (pv.speed * dt))) + 2) + 1
+    rows[:] = history_rows(plans, finish, dt, n_steps)
     n_seg = max((r.shape[1] for r in r_list), default=1)
     R = np.ones((nv, 3, n_seg))
     for iv, r in enumerate(r_list):
@@ -674,6 +1009,7 @@ def _bare_history(out: np.ndarray, s0: np.ndarray) -> dict[str, np.ndarray]:
     return history
 
 
-__all__ = ["CHUNK_STEPS", "KEPT_CHANNELS", "PlannedVehicle", "TrafficRun", "TrafficVehicleRun", "WINDOWS",
-           "lane_road_seed", "mirrored_wind", "plan_traffic", "road_length_of", "simulate_traffic"]
+__all__ = ["BODY_MARGIN", "CHUNK_STEPS", "KEPT_CHANNELS", "LIST_MIN_HEADWAY", "MIN_GAP", "MIN_LANE_SPACING",
+           "PlannedVehicle", "TrafficCheck", "TrafficRun", "TrafficVehicleRun", "WINDOWS", "check_traffic",
+           "deck_geometry", "lane_road_seed", "mirrored_wind", "plan_traffic", "road_length_of", "simulate_traffic"]
 assert set(KEPT_CHANNELS) - {"vehicle_on_deck"} <= set(HISTORY_UNITS), "KEPT_CHANNELS must be history channels"

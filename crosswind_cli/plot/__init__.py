@@ -11,10 +11,10 @@ Every figure is meant to be read without the code: axes carry quantity and unit,
 legend, the title says what is shown and the case's key parameters, and the bottom line
 names the source file and its provenance.
 
-From Python (a notebook, a script), :func:`plot_accident_speeds`, :func:`plot_points_map`
-and :func:`plot_run` take a path or a :class:`~crosswind_cli.results.reading.ResultsFile`
-and return a matplotlib Figure, or draw into the Axes given; ``cw plot`` saves the same
-figures. :func:`plot_accident_wind_speeds` draws several critical tables of accident wind
+From Python (a notebook, a script), :func:`plot_accident_speeds`, :func:`plot_points_map`,
+:func:`plot_run` and :func:`plot_traffic` take a path or a
+:class:`~crosswind_cli.results.reading.ResultsFile` and return a matplotlib Figure, or draw
+into the Axes given; ``cw plot`` saves the same figures. :func:`plot_accident_wind_speeds` draws several critical tables of accident wind
 speeds side by side (the vehicle-types study). The figures by results kind:
 
 - :mod:`.run`: a run's histories (:func:`draw_run`);
@@ -23,6 +23,8 @@ speeds side by side (the vehicle-types study). The figures by results kind:
 - :mod:`.fields`: the wind field and the road (:func:`draw_wind`, :func:`draw_road`);
 - :mod:`.bridge`: the bridge's modes and responses (:func:`draw_modes`,
   :func:`draw_bridge_run`);
+- :mod:`.traffic`: a traffic run's bridge responses, every vehicle's verdicts and peak
+  metrics per window, histories along the deck and comfort (:func:`draw_traffic_run`);
 - :mod:`.style`: figure creation, colours, unit labels, atomic saving (:class:`Canvas`).
 """
 
@@ -46,6 +48,7 @@ from .sweeps import (
     plot_accident_wind_speeds,
     plot_points_map,
 )
+from .traffic import draw_traffic_run, plot_traffic
 
 Drawer = Callable[[Canvas, ResultsFile, CaseConfig], None]
 
@@ -58,6 +61,7 @@ FIGURES: dict[str, Drawer] = {
     "modes": draw_modes,
     "bridge_run": draw_bridge_run,
     "fragility": draw_fragility,
+    "traffic_run": draw_traffic_run,
 }
 """The drawing function of each results kind (the file's root attribute ``kind``)."""
 
@@ -71,12 +75,14 @@ REQUIRED = {
     "modes": {"modes": ("frequency_hz", "type"), "deck_shapes": ("x", "lateral", "vertical", "torsion", "longitudinal")},
     "bridge_run": {"bridge": ("t", "midspan_lateral", "midspan_vertical", "midspan_torsion", "spectrum_f")},
     "fragility": {"fragility": ("vehicle_speed_kmh", "wind"), "points": ()},
+    "traffic_run": {"bridge": ("t", "midspan_lateral", "midspan_vertical", "midspan_torsion", "vehicles_on_deck"),
+                    "traffic": ("vehicle", "type", "lane", "entry_time", "status", "accident")},
 }
 """The groups and datasets each kind's figures need; a file without them is refused."""
 
-CASE_OPTIONAL = frozenset({"modes", "bridge_run", "fragility"})
+CASE_OPTIONAL = frozenset({"modes", "bridge_run", "fragility", "traffic_run"})
 """Kinds whose figures draw only what the file stores: they are drawn even when the stored
-config no longer validates."""
+config no longer validates (a traffic run's limits then as the config's text gives them)."""
 
 
 def plot_file(path: Path | str, out_dir: Path | str) -> list[Path]:
@@ -85,8 +91,8 @@ def plot_file(path: Path | str, out_dir: Path | str) -> list[Path]:
     Parameters
     ----------
     path : Path or str
-        A results file written by ``cw run``, ``cw sweep``, ``cw merge``, ``cw wind``,
-        ``cw road`` or ``cw bridge modes``.
+        A results file written by ``cw run`` (a run, a bridge run, a traffic run),
+        ``cw sweep``, ``cw merge``, ``cw wind``, ``cw road`` or ``cw bridge modes``.
     out_dir : Path or str
         Folder for the figures; created when missing. Existing figures of the same
         names are replaced (each one atomically).
@@ -160,10 +166,12 @@ __all__ = [
     "draw_modes",
     "draw_road",
     "draw_run",
+    "draw_traffic_run",
     "draw_wind",
     "plot_accident_speeds",
     "plot_accident_wind_speeds",
     "plot_file",
     "plot_points_map",
     "plot_run",
+    "plot_traffic",
 ]

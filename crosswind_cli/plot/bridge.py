@@ -7,12 +7,16 @@ from __future__ import annotations
 import numpy as np
 
 from ..config.models import CaseConfig
-from ..results.reading import ResultsFile
-from .style import Canvas, axis_label, legend
+from ..results.reading import ResultsFile, ResultsGroup
+from .style import Canvas, axis_label, legend, num
 
 COMPONENTS = {"lateral": ("lateral", "m"), "vertical": ("vertical", "m"), "torsion": ("torsion", "rad"),
               "longitudinal": ("longitudinal", "m")}
 """Deck-spine shape components by mode type, with their units."""
+
+MIDSPAN = (("midspan_lateral", "lateral displacement", "m"), ("midspan_vertical", "vertical displacement", "m"),
+           ("midspan_torsion", "torsion", "rad"))
+"""The midspan histories of a ``/bridge`` group: dataset, quantity and unit."""
 
 
 def draw_modes(canvas: Canvas, data: ResultsFile, case: CaseConfig | None = None) -> None:
@@ -84,7 +88,6 @@ def draw_bridge_run(canvas: Canvas, data: ResultsFile, case: CaseConfig | None =
         Its validated config (not needed for these figures).
     """
     g = data.groups["bridge"]
-    t = g["t"]
     history = data.groups.get("history")
     on_deck = None
     if history is not None and "vehicle_on_deck" in history:
@@ -92,10 +95,22 @@ def draw_bridge_run(canvas: Canvas, data: ResultsFile, case: CaseConfig | None =
         if on.any():
             on_deck = (float(history["t"][on][0]), float(history["t"][on][-1]))
     what = "as the vehicle crosses" if on_deck else "of the bridge alone under wind"
-    names = (("midspan_lateral", "lateral displacement", "m"), ("midspan_vertical", "vertical displacement", "m"),
-             ("midspan_torsion", "torsion", "rad"))
     fig, axes = canvas.figure(3, 1, size=(10, 8), sharex=True)
-    for ax, (name, quantity, unit) in zip(axes, names, strict=True):
+    midspan_panels(axes, g, on_deck)
+    axes[-1].set_xlabel(axis_label("time", "s"))
+    if on_deck:
+        legend(axes[0], loc="upper right", fontsize=8)
+    canvas.save(fig, "bridge_midspan.png", f"Midspan responses {what}", "")
+    draw_bridge_spectra(canvas, data)
+
+
+def midspan_panels(axes, g: ResultsGroup, on_deck: tuple[float, float] | None = None) -> None:
+    """Draw a ``/bridge`` group's midspan lateral and vertical displacement [m] and torsion
+    [rad] against time [s] into three Axes, each titled with its r.m.s. (the group's
+    ``rms_<name>`` attributes); ``on_deck``: the time span [s] a vehicle is on the deck,
+    shaded."""
+    t = g["t"]
+    for ax, (name, quantity, unit) in zip(axes, MIDSPAN, strict=True):
         ax.plot(t, g[name], lw=0.7)
         if on_deck:
             ax.axvspan(*on_deck, color="0.9", zorder=0, label="vehicle on the deck")
@@ -103,28 +118,40 @@ def draw_bridge_run(canvas: Canvas, data: ResultsFile, case: CaseConfig | None =
         rms = g.attrs.get(f"rms_{name}")
         if rms is not None:
             ax.set_title(f"r.m.s. {rms:.3g} {unit}", fontsize=9)
-    axes[-1].set_xlabel(axis_label("time", "s"))
-    if on_deck:
-        legend(axes[0], loc="upper right", fontsize=8)
-    canvas.save(fig, "bridge_midspan.png", f"Midspan responses {what}", "")
+
+
+def draw_bridge_spectra(canvas: Canvas, data: ResultsFile, title: str = "Amplitude spectra of the midspan responses",
+                        subtitle: str = "") -> None:
+    """``bridge_spectra.png``: the amplitude spectra of the midspan responses of a file's
+    ``/bridge`` group against frequency [Hz] (up to 2 Hz, or a little past the first modes
+    when they lie higher and the spectra reach them), the first modal frequency of each type
+    (``/modes``) dashed; ``subtitle`` follows that note."""
+    g = data.groups["bridge"]
     modes = data.groups.get("modes")
     fig, axes = canvas.figure(3, 1, size=(10, 8), sharex=True)
     f = g["spectrum_f"]
-    for ax, (name, quantity, unit) in zip(axes, names, strict=True):
-        sel = f > 0
+    sel = f > 0
+    top = float(np.max(f)) if np.size(f) else 2.0
+    firsts = {}
+    if modes is not None:
+        types = [str(x) for x in modes["type"]]
+        firsts = {k: float(modes["frequency_hz"][types.index(k)]) for k in ("lateral", "vertical", "torsion")
+                  if k in types}
+    inside = [fm for fm in firsts.values() if fm < top]
+    hi = min(top, max([2.0] + [1.25 * fm for fm in inside])) if top > 0 else 2.0
+    for ax, (name, quantity, unit) in zip(axes, MIDSPAN, strict=True):
         ax.semilogy(f[sel], g[f"spectrum_{name}"][sel], lw=0.8)
-        ax.set_ylabel(axis_label(f"{quantity} amplitude", unit))
-        if modes is not None:
-            kind = name.split("_")[1]
-            types = [str(x) for x in modes["type"]]
-            if kind in types:
-                fm = modes["frequency_hz"][types.index(kind)]
-                ax.axvline(fm, color="C3", ls="--", lw=1, label=f"first {kind} mode {fm:.3f} Hz")
-                legend(ax, loc="upper right", fontsize=8)
-        ax.set_xlim(0, 2.0)
+        ax.set_ylabel(axis_label(f"{quantity}\namplitude", unit))
+        kind = name.split("_")[1]
+        if kind in firsts:
+            fm = firsts[kind]
+            beyond = "" if fm <= hi else f" (beyond the {num(hi)} Hz shown)"
+            ax.axvline(fm, color="C3", ls="--", lw=1, label=f"first {kind} mode {fm:.3f} Hz{beyond}")
+            legend(ax, loc="upper right", fontsize=8)
+        ax.set_xlim(0, hi)
     axes[-1].set_xlabel(axis_label("frequency", "Hz"))
-    canvas.save(fig, "bridge_spectra.png", "Amplitude spectra of the midspan responses",
-                "dashed: the first modal frequency of each type")
+    note = "dashed: the first modal frequency of each type"
+    canvas.save(fig, "bridge_spectra.png", title, note + (f"; {subtitle}" if subtitle else ""))
 
 
-__all__ = ["draw_bridge_run", "draw_modes"]
+__all__ = ["MIDSPAN", "draw_bridge_run", "draw_bridge_spectra", "draw_modes", "midspan_panels"]

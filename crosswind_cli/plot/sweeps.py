@@ -777,11 +777,59 @@ def _draw_points(canvas: Canvas, case: CaseConfig, points: ResultsGroup, swept: 
     )
 
 
-def _draw_comfort_speed(canvas: Canvas, case: CaseConfig, points: ResultsGroup, swept: list[str]) -> None:
+def comfort_scale_limits(top: float) -> tuple[float, list[float]]:
+    """The top of an axis of weighted r.m.s. accelerations [m/s^2] whose data reach ``top``
+    (at least 0.7, past the next ISO 2631-1 range limit when that is near) and the range
+    limits below it."""
+    from ..comfort import COMFORT_SCALE
+
+    edges = sorted({e for _, lo, hi in COMFORT_SCALE for e in (lo, hi) if e is not None})
+    top = max(top * 1.2, 0.7)
+    nxt = [e for e in edges if e > top / 1.2 * 1.02]
+    if nxt and nxt[0] < top * 1.25:
+        top = max(top, nxt[0] * 1.05)
+    return top, [e for e in edges if e < top]
+
+
+def draw_comfort_scale(ladder, top: float, shown: list[float], unit: str = "m/s^2") -> None:
+    """The ISO 2631-1 comfort scale (Annex C) into its own Axes, from 0 to ``top`` [m/s^2]:
+    the overlapping ranges side by side, the range limits ``shown`` as ticks on the right."""
     import matplotlib
 
     from ..comfort import COMFORT_SCALE
 
+    cmap = matplotlib.colormaps["RdYlGn_r"]
+    n = len(COMFORT_SCALE)
+    names = []
+    for i, (name, lo, hi) in enumerate(COMFORT_SCALE):
+        lo_v = 0.0 if lo is None else lo
+        hi_v = top * 10 if hi is None else hi
+        colour = cmap(0.08 + 0.84 * i / max(n - 1, 1))
+        ladder.bar(
+            i,
+            hi_v - lo_v,
+            bottom=lo_v,
+            width=0.78,
+            color=colour,
+            alpha=0.8,
+            edgecolor="0.25",
+            lw=0.6,
+        )
+        rng = f"< {hi:g}" if lo is None else (f"\u2265 {lo:g}" if hi is None else f"{lo:g}-{hi:g}")
+        names.append(f"{name}\n({rng})")
+    ladder.set_xticks(range(n), names, rotation=90, fontsize=8)
+    ladder.set_xlim(-0.6, n - 0.4)
+    ladder.grid(False, axis="x")
+    ladder.set_ylim(0.0, top)
+    ladder.set_yticks(shown, [f"{e:g}" for e in shown])
+    ladder.yaxis.tick_right()
+    ladder.yaxis.set_label_position("right")
+    ladder.grid(True, axis="y", color="0.45", ls=":", alpha=1.0, lw=0.8)
+    ladder.set_ylabel(axis_label("a_v", unit))
+    ladder.set_title("ISO 2631-1 comfort scale\n(Annex C; the ranges overlap)", fontsize=9)
+
+
+def _draw_comfort_speed(canvas: Canvas, case: CaseConfig, points: ResultsGroup, swept: list[str]) -> None:
     x, x_label = _axis_values(points, swept[0])
     groups = _series_groups(points, swept)
     fig, (ax, ladder) = canvas.figure(1, 2, size=(11.0, 6.5), gridspec_kw={"width_ratios": [4.2, 1.5]})
@@ -825,12 +873,7 @@ def _draw_comfort_speed(canvas: Canvas, case: CaseConfig, points: ResultsGroup, 
                 mew=2,
                 label="run with a safety accident (any criterion; cw show lists them)",
             )
-    edges = sorted({e for _, lo, hi in COMFORT_SCALE for e in (lo, hi) if e is not None})
-    top = max(top * 1.2, 0.7)
-    nxt = [e for e in edges if e > top / 1.2 * 1.02]
-    if nxt and nxt[0] < top * 1.25:
-        top = max(top, nxt[0] * 1.05)
-    shown = [e for e in edges if e < top]
+    top, shown = comfort_scale_limits(top)
     for e in shown:
         ax.axhline(e, color="0.45", lw=0.8, ls=":", zorder=0)
     if shown:
@@ -848,35 +891,7 @@ def _draw_comfort_speed(canvas: Canvas, case: CaseConfig, points: ResultsGroup, 
     legend(ax, loc="lower center", bbox_to_anchor=(0.5, 1.0), ncols=2, frameon=False, fontsize=8.5)
 
     # the ISO 2631-1 comfort scale: overlapping ranges drawn side by side on the same y scale
-    cmap = matplotlib.colormaps["RdYlGn_r"]
-    n = len(COMFORT_SCALE)
-    names = []
-    for i, (name, lo, hi) in enumerate(COMFORT_SCALE):
-        lo_v = 0.0 if lo is None else lo
-        hi_v = top * 10 if hi is None else hi
-        colour = cmap(0.08 + 0.84 * i / max(n - 1, 1))
-        ladder.bar(
-            i,
-            hi_v - lo_v,
-            bottom=lo_v,
-            width=0.78,
-            color=colour,
-            alpha=0.8,
-            edgecolor="0.25",
-            lw=0.6,
-        )
-        rng = f"< {hi:g}" if lo is None else (f"\u2265 {lo:g}" if hi is None else f"{lo:g}-{hi:g}")
-        names.append(f"{name}\n({rng})")
-    ladder.set_xticks(range(n), names, rotation=90, fontsize=8)
-    ladder.set_xlim(-0.6, n - 0.4)
-    ladder.grid(False, axis="x")
-    ladder.set_ylim(0.0, top)
-    ladder.set_yticks(shown, [f"{e:g}" for e in shown])
-    ladder.yaxis.tick_right()
-    ladder.yaxis.set_label_position("right")
-    ladder.grid(True, axis="y", color="0.45", ls=":", alpha=1.0, lw=0.8)
-    ladder.set_ylabel(axis_label("a_v", points.units.get("a_v", "m/s^2")))
-    ladder.set_title("ISO 2631-1 comfort scale\n(Annex C; the ranges overlap)", fontsize=9)
+    draw_comfort_scale(ladder, top, shown, points.units.get("a_v", "m/s^2"))
 
     start = case.comfort.start_distance
     end = case.comfort.end_distance
@@ -1092,5 +1107,5 @@ def plot_accident_wind_speeds(tables, ax=None, *, static=None, top: float | None
     return fig
 
 
-__all__ = ["STATUS_CLASSES", "draw_critical", "draw_fragility", "draw_grid", "plot_accident_speeds",
-           "plot_accident_wind_speeds", "plot_points_map", "point_classes"]
+__all__ = ["STATUS_CLASSES", "comfort_scale_limits", "draw_comfort_scale", "draw_critical", "draw_fragility",
+           "draw_grid", "plot_accident_speeds", "plot_accident_wind_speeds", "plot_points_map", "point_classes"]

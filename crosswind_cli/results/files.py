@@ -231,6 +231,32 @@ def write_points_group(f, name: str, outcome: SweepOutcome) -> None:
                       "the point's place in the sweep's plan")
         columns += ["index"]
     g.attrs["columns"] = columns
+    label_points(g)
+
+
+def label_points(g) -> None:
+    """Name a points group's coordinates: every column but the results (the safety and
+    comfort metrics, data variables over ``point_id``) is a coordinate of the point along
+    ``point_id`` (its swept values, ``vehicle_speed_kmh``, ``realisation``, ``seed``, ``stage``,
+    ``round``, ``outer_index`` or ``index``), listed in each result's CF ``coordinates``
+    attribute; ``point_id`` is the group's one dimension (:func:`.hdf5.label_dimensions`).
+    Written by :func:`write_points_group` and ``cw merge`` alike.
+
+    Parameters
+    ----------
+    g : h5py.Group
+        A points group with its columns (attribute ``columns``, in order) written.
+    """
+    from ..assessment.ride import COMFORT_UNITS
+
+    results = set(METRIC_UNITS) | set(COMFORT_UNITS)
+    listed = [dataset_name(str(c.decode() if isinstance(c, bytes) else c)) for c in np.ravel(g.attrs.get("columns", []))]
+    names = [n for n in listed if n in g] + sorted(n for n in g if n not in listed)
+    names = [n for n in names if getattr(g[n], "ndim", 0) == 1]
+    coordinates = [n for n in names if n != "point_id" and n not in results]
+    for n in names:
+        if n in results and coordinates:
+            g[n].attrs["coordinates"] = " ".join(coordinates)
 
 
 def write_fragility_group(f, frag: dict) -> None:

@@ -2,7 +2,7 @@
 format of the results of thesis chapters 4, 6 and 8).
 
 Every file carries its provenance as root attributes: ``cw_version``, ``created`` (UTC,
-ISO 8601), ``kind`` (run, grid, critical), ``config_yaml`` (the resolved config) and
+ISO 8601), ``kind`` (run, grid, critical...: docs/output.md), ``config_yaml`` (the resolved config) and
 ``config_sha256``. Every dataset has a ``units`` attribute. Files are written to a
 temporary file in the destination's folder and renamed into place, so a crash or a kill
 leaves either the old file or the complete new one, never a half-written file. Reading
@@ -112,7 +112,7 @@ def write_provenance(f: h5py.File, kind: str, config_yaml: str, config_sha256: s
     f : h5py.File
         The file.
     kind : str
-        File kind (run, grid, critical, fragility, wind, road, modes, bridge_run).
+        File kind (run, grid, critical, fragility, wind, road, modes, bridge_run, traffic_run).
     config_yaml : str
         The resolved config.
     config_sha256 : str
@@ -236,7 +236,9 @@ def label_dimensions(f: h5py.File) -> None:
     A dataset whose ``axes`` attribute names its dimensions gets those; otherwise an axis
     takes the first scale of its length in :data:`COORDINATES` order in its group, then in
     its parent groups (a fragility criterion's tables share the parent's axes); a
-    scale is used once per dataset. Axes with no scale of their length stay unnamed.
+    scale is used once per dataset. Axes with no scale of their length stay unnamed. A
+    sweep's points group has the one dimension ``point_id`` (its ``realisation`` and
+    ``vehicle_speed_kmh`` columns are coordinates along it, not scales: :func:`_is_points`).
 
     Parameters
     ----------
@@ -250,6 +252,11 @@ def label_dimensions(f: h5py.File) -> None:
     scales: dict[str, list[h5py.Dataset]] = {}
     for g in [f, *groups]:
         own = []
+        if _is_points(g):  # a sweep's points: one row per point, every column along point_id
+            scales[g.name] = [g["point_id"]]
+            if not g["point_id"].is_scale:
+                g["point_id"].make_scale("point_id")
+            continue
         if "outer_path" in g.attrs and "columns" in g.attrs:  # a critical table: its first column is the outer value
             first = str(np.ravel(g.attrs["columns"])[0])
             outer = dataset_name(first.decode() if isinstance(first, bytes) else first)
@@ -289,6 +296,17 @@ def label_dimensions(f: h5py.File) -> None:
                         break
 
 
+def _is_points(g: h5py.Group) -> bool:
+    """Whether a group is a sweep's points (``/points``, ``/points_<name>``): a table of one row
+    per point, its one dimension ``point_id``; the point's other labels (its swept values,
+    ``vehicle_speed_kmh``, ``realisation``, seed, stage, place in the plan) are coordinates
+    along it (``coordinates`` attribute, :func:`crosswind_cli.results.files.label_points`), never
+    dimensions of their own (as dimensions, xarray's ``to_dataframe`` crossed them: N^3 rows
+    for N points)."""
+    ds = g.get("point_id")
+    return isinstance(ds, h5py.Dataset) and ds.ndim == 1
+
+
 def _add_helpers(g: h5py.Group) -> None:
     """The axis-naming datasets a group's tables need (module attribute HELPER_DIMENSION)."""
     shapes = {n: d.shape for n, d in g.items() if isinstance(d, h5py.Dataset)}
@@ -298,7 +316,8 @@ def _add_helpers(g: h5py.Group) -> None:
     if len(shapes.get("shielding_ratio", ())) == 2:
         axis_dataset(g, "shielding_component", ["S", "L", "P", "Y", "R"][: shapes["shielding_ratio"][1]], "1",
                 "shielding ratio of the side force, lift, pitching, yawing and rolling moment")
-    if "outer_path" in g.attrs and "realisations" in g.attrs:
+    if "outer_path" in g.attrs and "realisations" in g.attrs and any(len(s) == 3 for s in shapes.values()):
+        # (a table over the realisations; with one realisation there is none, and no such axis)
         axis_dataset(g, "realisation", np.arange(int(g.attrs["realisations"]), dtype=np.int64), "1", "realisation")
     if "frequency_hz" in shapes and "index" in shapes:  # the modes
         axis_dataset(g, "mode", np.asarray(g["index"][()], dtype=np.int64), "1", "mode number")

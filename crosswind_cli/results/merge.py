@@ -107,6 +107,18 @@ def _searched_column(points) -> str:
 
 
 def merge_shards(paths: list[Path], output: Path) -> int:
+    """Merge the shard files of one sweep into the file a single run would have written
+    (:func:`merge_shards_counted`).
+
+    Returns
+    -------
+    int
+        Number of points in the merged ``/points``.
+    """
+    return merge_shards_counted(paths, output).get("points", 0)
+
+
+def merge_shards_counted(paths: list[Path], output: Path) -> dict[str, int]:
     """Merge the shard files of one sweep into the file a single run would have written.
 
     Parameters
@@ -118,8 +130,10 @@ def merge_shards(paths: list[Path], output: Path) -> int:
 
     Returns
     -------
-    int
-        Number of points in the merged ``/points``.
+    dict of str to int
+        The points of every merged points group: ``/points`` and a comparison's
+        ``/points_<name>`` (``cw merge`` prints them as ``cw sweep`` does: the main points, and
+        all of them with the comparisons').
 
     Raises
     ------
@@ -166,7 +180,7 @@ def merge_shards(paths: list[Path], output: Path) -> int:
     names = sorted({g for p in parts for g in p.groups if "/" not in g and g != "fragility"})
     with atomic_h5(output) as f:
         write_provenance(f, kind, first.attrs["config_yaml"], sha)
-        n_points = 0
+        n_points: dict[str, int] = {}
         for name in names:
             pieces = [p.groups[name] for p in parts if name in p.groups]
             data = {k: np.concatenate([np.atleast_1d(pc[k]) for pc in pieces]) for k in pieces[0].arrays}
@@ -179,7 +193,7 @@ def merge_shards(paths: list[Path], output: Path) -> int:
                     order = np.lexsort((*keys, data["outer_index"], rounds))
                 else:
                     order = np.argsort(data["index"], kind="stable")
-                n_points += len(order) if name == "points" else 0
+                n_points[name] = len(order)
             else:
                 order = np.argsort(data["outer_index"], kind="stable")
             g = f.create_group(name)
@@ -194,6 +208,10 @@ def merge_shards(paths: list[Path], output: Path) -> int:
             else:
                 for k, (values, units, description) in columns.items():
                     write_dataset(g, k, values, units, description)
+            if "point_id" in data:  # the points' labels as coordinates along point_id, as a sweep writes them
+                from .files import label_points
+
+                label_points(g)
         if kind == "fragility":
             _write_fragility(f, first, f["points"])
     return n_points

@@ -86,7 +86,7 @@ class ResultsFile:
     @property
     def kind(self) -> str | None:
         """The ``kind`` root attribute (run, grid, critical, fragility, wind, road, modes,
-        bridge_run), or None for a file without one."""
+        bridge_run, traffic_run), or None for a file without one."""
         kind = self.attrs.get("kind")
         return None if kind is None else str(kind)
 

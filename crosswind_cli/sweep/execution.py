@@ -23,7 +23,8 @@ from collections.abc import Callable, Sequence
 from pathlib import Path
 from typing import Any
 
-from ..errors import ConfigError
+from ..atomic import refusal
+from ..errors import ConfigError, OutputError
 from ..simulation import simulate
 from ..values import jsonable
 from .points import Point
@@ -136,6 +137,7 @@ class Journal:
         if resume and self.path.exists():
             self.found = True
             self._read()
+            self._cut_partial_line()
             self._fh = self.path.open("a", encoding="utf-8")
         else:
             self._fh = None  # opened with the first finished point: bad input leaves nothing
@@ -177,6 +179,17 @@ class Journal:
                                   "file is damaged: remove it or run with --fresh")
             self.done[rec["id"]] = (int(rec["seed"]), rec["metrics"])
 
+    def _cut_partial_line(self) -> None:
+        """Cut a last line left unfinished by a kill or a full disk, so that the points
+        appended from here start on a line of their own."""
+        try:
+            with self.path.open("rb+") as fh:
+                data = fh.read()
+                if data and not data.endswith(b"\n"):
+                    fh.truncate(data.rfind(b"\n") + 1)
+        except OSError as exc:
+            raise ConfigError(f"{self.path}: cannot continue the journal ({exc.strerror or exc})") from None
+
     def _open(self) -> None:
         self.path.parent.mkdir(parents=True, exist_ok=True)
         self._fh = self.path.open("w", encoding="utf-8")
@@ -217,11 +230,30 @@ class Journal:
         metrics : dict
             Its metrics; numpy scalars are stored as Python numbers.
         """
-        if self._fh is None:
-            self._open()
-        self._fh.write(json.dumps({"id": point.id, "seed": point.seed, "metrics": jsonable(metrics, keep_nan=True)}) + "\n")
+        line = json.dumps({"id": point.id, "seed": point.seed, "metrics": jsonable(metrics, keep_nan=True)}) + "\n"
+        try:
+            if self._fh is None:
+                self._open()
+            self._fh.write(line)
+            self._sync()
+        except OSError as exc:
+            raise self._write_error(exc) from None
         self._new += 1
-        self._sync()
+
+    def _write_error(self, exc: OSError) -> OutputError:
+        """The journal could not take a point (a full disk): name it and how to go on."""
+        fh, self._fh = self._fh, None
+        if fh is not None:
+            with contextlib.suppress(OSError):
+                fh.close()  # what the failed write left half-written is cut off on --resume
+        if self.recorded == 0:
+            with contextlib.suppress(OSError):
+                self.path.unlink()
+            return OutputError(f"{self.path}: cannot write the sweep's journal: {refusal(exc)}; the sweep stopped "
+                               "before its first point was recorded: run it again once there is room")
+        return OutputError(f"{self.path}: cannot append to the sweep's journal: {refusal(exc)}; the sweep stopped, its "
+                           f"{self.recorded} finished points are kept there: run the same command with --resume once "
+                           "there is room")
 
     def _sync(self, force: bool = False) -> None:
         self._fh.flush()

@@ -13,7 +13,11 @@ lane, so a vehicle whose desired speed would bring it within h_min of the one ah
 road's end drives at that one's speed instead (a platoon behind a slower vehicle, as on a
 single lane without passing): the headway is then at least h_min all along the road, the flow
 is q, and the speeds are the desired ones where the road is free (``platooned`` marks the
-others).
+others). A lane that also carries listed vehicles (which keep their speed) makes room for them
+(``generate_stream``'s ``fixed``): drawn vehicles that would come within h_min of one are left
+out, those that would catch one up platoon behind it. A mix's shares are relative weights,
+normalised without overflow (:func:`mix_probabilities`); a speed distribution with less than
+``MIN_SPEED_MASS`` of its probability in [min, max] is refused (:func:`speed_mass_problem`).
 
 Randomness comes only from the point's seed (:func:`lane_rng`: the seed's ``STREAM_TRAFFIC``
 stream, one child per lane), so a lane's vehicles do not depend on the other lanes.
@@ -25,6 +29,8 @@ import math
 from dataclasses import dataclass
 
 import numpy as np
+
+from ..config.traffic import MIN_SPEED_MASS, speed_mass, speed_mass_problem
 
 STREAM_TRAFFIC = 3
 """The traffic's stream number (spawn key) of a point's seed (``seeds.STREAM_ROAD`` = 1,
@@ -70,8 +76,8 @@ class LaneStream:
             raise ValueError(f"speed_min, speed_max: {self.speed_min:g}, {self.speed_max:g} m/s; need 0 < min <= max")
         if not self.speed_std >= 0:
             raise ValueError(f"speed_std: {self.speed_std:g} m/s; it must not be negative")
-        if not self.mix or any(not w > 0 for w in self.mix.values()):
-            raise ValueError(f"mix: {self.mix}; give each vehicle type a positive share")
+        if not self.mix or any(not (w > 0 and math.isfinite(w)) for w in self.mix.values()):
+            raise ValueError(f"mix: {self.mix}; give each vehicle type a positive finite share")
 
 
 @dataclass(frozen=True)
@@ -123,15 +129,28 @@ def lane_rng(seed: int, lane: int) -> np.random.Generator:
     return np.random.default_rng(np.random.SeedSequence(int(seed), spawn_key=(STREAM_TRAFFIC, int(lane))))
 
 
+def mix_probabilities(weights) -> np.ndarray:
+    """A mix's shares as probabilities summing to 1: divided by their sum, or first by their
+    largest where the sum would overflow (shares of 1e308), so that any positive finite shares
+    are relative weights."""
+    w = np.asarray(weights, dtype=float)
+    with np.errstate(over="ignore"):
+        total = w.sum()
+    if not math.isfinite(total):
+        w = w / w.max()
+        total = w.sum()
+    return w / total
+
+
 def _truncated_normal(rng: np.random.Generator, n: int, mean: float, std: float, lo: float, hi: float) -> np.ndarray:
     """n draws of N(mean, std) kept in [lo, hi] by rejection (a point mass at the mean for std = 0,
     clipped to the bounds)."""
     if std == 0.0:
         return np.full(n, min(max(mean, lo), hi))
-    mass = 0.5 * (math.erf((hi - mean) / (std * math.sqrt(2.0))) - math.erf((lo - mean) / (std * math.sqrt(2.0))))
-    if mass < 1e-3:
-        raise ValueError(f"speed: a normal distribution of mean {mean:g} and std {std:g} m/s has almost no mass "
-                         f"({mass:.2g}) in [{lo:g}, {hi:g}] m/s")
+    mass = speed_mass(mean, std, lo, hi)
+    problem = speed_mass_problem(mean, std, lo, hi)
+    if problem is not None:
+        raise ValueError(f"speed: {problem}")
     out = np.empty(0)
     while out.size < n:
         draw = rng.normal(mean, std, size=int(1.2 * (n - out.size) / mass) + 16)
@@ -140,7 +159,8 @@ def _truncated_normal(rng: np.random.Generator, n: int, mean: float, std: float,
 
 
 def generate_stream(lanes: list[LaneStream], duration: float, road_length: float, seed: int,
-                    keys: list[int] | None = None) -> TrafficStream:
+                    keys: list[int] | None = None,
+                    fixed: list[list[tuple[float, float]]] | None = None) -> TrafficStream:
     """The vehicles entering the road within ``duration`` on each lane (module docstring).
 
     Parameters
@@ -156,6 +176,13 @@ def generate_stream(lanes: list[LaneStream], duration: float, road_length: float
     keys : list of int, optional
         Each lane's key of its random stream (:func:`lane_rng`), e.g. its lane number; the
         lanes' indices by default.
+    fixed : list of list of (float, float), optional
+        Per lane, the vehicles already in it that keep their speed (a config's listed
+        vehicles): (entry time [s], speed [m/s]). The stream makes room for them: a drawn
+        vehicle that would enter within ``min_headway`` of one, or that one would come within
+        ``min_headway`` of anywhere on the road, is left out; one that would catch one up
+        platoons behind it. The draws are those of the lane without them (the same random
+        numbers), so a lane without fixed vehicles is unchanged.
 
     Returns
     -------
@@ -165,8 +192,8 @@ def generate_stream(lanes: list[LaneStream], duration: float, road_length: float
     Raises
     ------
     ValueError
-        For a lane whose stream cannot be generated (:meth:`LaneStream.check`), a negative
-        duration or a non-positive road length.
+        For a lane whose stream cannot be generated (:meth:`LaneStream.check`; the message
+        starts ``lanes[i].``), a negative duration or a non-positive road length.
     """
     if not duration >= 0:
         raise ValueError(f"duration: {duration} s; it must not be negative")
@@ -174,7 +201,14 @@ def generate_stream(lanes: list[LaneStream], duration: float, road_length: float
         raise ValueError(f"road_length: {road_length} m; it must be positive")
     parts = []
     for index, ln in enumerate(lanes):
-        ln.check()
+        try:
+            ln.check()
+            problem = None if ln.speed_std == 0.0 else speed_mass_problem(ln.speed_mean, ln.speed_std, ln.speed_min,
+                                                                           ln.speed_max)
+        except ValueError as exc:
+            raise ValueError(f"lanes[{index}].{exc}") from None
+        if problem is not None:
+            raise ValueError(f"lanes[{index}].speed: {problem}")
         rng = lane_rng(seed, index if keys is None else keys[index])
         mean_gap = 3600.0 / ln.flow - ln.min_headway
         n_max = int(np.ceil(duration * ln.flow / 3600.0 * 1.5 + 10 * np.sqrt(duration * ln.flow / 3600.0 + 1) + 10))
@@ -185,14 +219,20 @@ def generate_stream(lanes: list[LaneStream], duration: float, road_length: float
         n = arrivals.size
         names = list(ln.mix)
         weights = np.array([ln.mix[k] for k in names], dtype=float)
-        kinds = rng.choice(len(names), size=n, p=weights / weights.sum())
+        kinds = rng.choice(len(names), size=n, p=mix_probabilities(weights))
         speed = _truncated_normal(rng, n, ln.speed_mean, ln.speed_std, ln.speed_min, ln.speed_max)
+        desired = speed.copy()
         platooned = np.zeros(n, dtype=bool)
         for k in range(1, n):  # no overtaking: at least min_headway behind the one ahead at the road's end too
             if arrivals[k] + road_length / speed[k] < arrivals[k - 1] + road_length / speed[k - 1] + ln.min_headway:
                 speed[k] = speed[k - 1]
                 platooned[k] = True
-        parts.append((np.full(n, index), np.asarray(names, dtype=object)[kinds], arrivals, speed, platooned))
+        kinds = np.asarray(names, dtype=object)[kinds]
+        if fixed is not None and fixed[index]:
+            keep, speed, platooned = _make_room(arrivals, desired, sorted(fixed[index]), road_length, ln.min_headway)
+            arrivals, kinds, speed, platooned = arrivals[keep], kinds[keep], speed[keep], platooned[keep]
+            n = arrivals.size
+        parts.append((np.full(n, index), kinds, arrivals, speed, platooned))
     if not parts:
         empty = np.zeros(0)
         return TrafficStream(np.zeros(0, dtype=int), np.zeros(0, dtype=object), empty, empty, np.zeros(0, dtype=bool))
@@ -201,4 +241,44 @@ def generate_stream(lanes: list[LaneStream], duration: float, road_length: float
     return TrafficStream(lane[order].astype(int), kind[order], entry[order], speed[order], platooned[order])
 
 
-__all__ = ["LaneStream", "STREAM_TRAFFIC", "TrafficStream", "generate_stream", "lane_rng"]
+def _make_room(arrivals: np.ndarray, desired: np.ndarray, fixed: list[tuple[float, float]], road_length: float,
+               min_headway: float) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """Which of a lane's drawn vehicles stay beside its fixed ones (``generate_stream``'s
+    ``fixed``), and the speeds and platoon flags of all.
+
+    Walks the lane by entry: the one ahead of a drawn vehicle is the last kept or fixed one
+    entered before it; the drawn vehicle platoons behind it as in the stream (its desired
+    speed, or the one ahead's where that would come within ``min_headway``), and is left out
+    if it enters within ``min_headway`` of it, or if the next fixed vehicle would enter within
+    ``min_headway`` after it or come within ``min_headway`` of it by the road's end (headways
+    are linear along the road at constant speeds, so its two ends decide)."""
+    keep = np.zeros(arrivals.size, dtype=bool)
+    speed = np.array(desired, dtype=float)
+    platooned = np.zeros(arrivals.size, dtype=bool)
+    ahead: tuple[float, float] | None = None
+    j = 0
+    for k in range(arrivals.size):
+        t = float(arrivals[k])
+        while j < len(fixed) and fixed[j][0] <= t:
+            ahead = fixed[j]
+            j += 1
+        v = float(speed[k])
+        if ahead is not None:
+            if t - ahead[0] < min_headway:
+                continue
+            if t + road_length / v < ahead[0] + road_length / ahead[1] + min_headway:
+                v = ahead[1]
+        if j < len(fixed):
+            t_f, v_f = fixed[j]
+            if t_f - t < min_headway or t_f + road_length / v_f < t + road_length / v + min_headway:
+                continue
+        if v != speed[k]:
+            speed[k] = v
+            platooned[k] = True
+        keep[k] = True
+        ahead = (t, v)
+    return keep, speed, platooned
+
+
+__all__ = ["LaneStream", "MIN_SPEED_MASS", "STREAM_TRAFFIC", "TrafficStream", "generate_stream", "lane_rng",
+           "mix_probabilities", "speed_mass", "speed_mass_problem"]

@@ -132,6 +132,11 @@ CASES = {
                                               str(t / "c.yaml"), "--no-progress"], 2, ["overwrite an input"]),
     "output_is_a_device": (lambda t: ["run", GROUND, "-o", "/dev/null"], 2, ["/dev/null", "not a regular file"]),
     "output_is_a_folder": (lambda t: ["run", GROUND, "-o", str(t)], 2, ["output path is a folder"]),
+    # a trailing separator names a folder: it was written as a file of the folder's name (part 15)
+    "output_ends_in_a_separator": (lambda t: ["run", GROUND, "-o", f"{t}/new/"], 2,
+                                   ["new/: output path names a folder, not a file"]),
+    "sweep_output_ends_in_a_separator": (lambda t: ["sweep", GROUND, "-o", f"{t}/out/", "--no-progress"], 2,
+                                         ["out/", "names a folder"]),
     "merge_output_is_a_part": (lambda t: ["merge", _write(t / "p.h5", "x"), "-o", str(t / "p.h5")], 2,
                                ["overwrite an input"]),
     "set_without_equals": (lambda t: ["validate", GROUND, "--set", "vehicle.speed"], 2, ["--set", "dotted.path=value"]),

@@ -64,3 +64,24 @@ def test_bridge_export_opensees_script(tmp_path):
                                    "-o", str(tmp_path / "x.py")])
     assert bad.exit_code == 2 and "--format" in bad.output
     assert not (tmp_path / "x.py").exists()
+
+
+def test_wind_of_the_bridge_alone_is_the_field_its_run_sees(tmp_path):
+    """`cw wind` of a config without a vehicle (part 15: an AttributeError) writes the field
+    along the deck that the bridge's run is loaded by."""
+    import numpy as np
+
+    from crosswind_cli import Case
+    from crosswind_cli.bridge.buffeting import bridge_wind_field, modes_for
+    from crosswind_cli.results.reading import read_file
+
+    out = tmp_path / "w.h5"
+    argv = ["wind", str(CONFIGS / "bridge_buffeting.yaml"), "-o", str(out), "--set", "simulation.duration=20"]
+    res = CliRunner().invoke(app, argv)
+    assert res.exit_code == 0, res.output
+    case = Case.from_file(CONFIGS / "bridge_buffeting.yaml", ["simulation.duration=20"])
+    modes = modes_for(case.config, case.base_dir)
+    wind = read_file(out).groups["wind"].arrays
+    assert wind["x"][-1] - wind["x"][0] >= modes.deck_x[-1] - modes.deck_x[0] - 1e-9
+    assert wind["t"][-1] >= case.config.run_duration()
+    assert np.array_equal(wind["u"], bridge_wind_field(case.config, case.config.seed, modes).u)

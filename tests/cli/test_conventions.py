@@ -347,7 +347,10 @@ def test_cw_vehicles_lists_the_presets_with_their_sources():
     text = ok(invoke(["vehicles"])).stdout
     for name in VEHICLE_PRESETS:
         assert name in text
-    assert "thesis Table 4.2" in text and "mass [kg]" in text
+    assert "mass [kg]" in text and "--long" in text
+    assert max(map(len, text.splitlines())) <= 120  # a terminal's width, the sources under --long
+    text = ok(invoke(["vehicles", "--long"])).stdout
+    assert "two_axle_lorry: thesis Table 4.2" in text and max(map(len, text.splitlines())) <= 120
     listed = json.loads(ok(invoke(["vehicles", "--json"])).stdout)
     assert [v["name"] for v in listed] == list(VEHICLE_PRESETS)
     for v in listed:

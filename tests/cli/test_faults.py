@@ -56,6 +56,11 @@ def _patched(code: str, argv: list[str]) -> list[str]:
     return [sys.executable, "-c", script]
 
 
+def _run_patched(code: str, argv: list) -> subprocess.CompletedProcess:
+    """Run a :func:`_patched` cw process to its end."""
+    return subprocess.run(_patched(code, argv), capture_output=True, text=True, timeout=600)
+
+
 @contextlib.contextmanager
 def small_disk(folder: Path, size: str = "1m"):
     """A tmpfs of ``size`` at ``folder`` (root only); None where it cannot be mounted."""
@@ -118,8 +123,7 @@ def test_disk_full_at_the_final_write_keeps_the_journal(tmp_path, reference):
                     "    with tf.atomic_target(path) as tmp:\n"
                     "        open(tmp, 'wb').write(data[: len(data) // 2])\n"
                     "        raise OSError(errno.ENOSPC, 'No space left on device')\n")
-            res = subprocess.run(_patched(code, ["sweep", GROUND, "-o", out, *SMALL]), capture_output=True,
-                                 text=True, timeout=600)
+            res = _run_patched(code, ["sweep", GROUND, "-o", out, *SMALL])
         text = res.stdout + res.stderr
         assert res.returncode == 4, text
         assert "disk is full" in text and "--resume" in text and "Traceback" not in text
@@ -128,6 +132,41 @@ def test_disk_full_at_the_final_write_keeps_the_journal(tmp_path, reference):
         assert journal.exists() and journal.stat().st_size == journal_size  # every point kept
         if disk is not None:
             (disk / "filler").unlink()  # room again: the resumed sweep completes
+        _resume_equals(out, reference)
+
+
+def test_the_journal_filling_the_disk_names_it_and_resume(tmp_path, reference):
+    """The disk fills while the journal grows: the message names the journal and --resume,
+    the points recorded are kept (a half-written last line is cut on resume), and the resumed
+    sweep equals the uninterrupted one."""
+    journal_size = _journal_bytes(tmp_path)
+    with small_disk(tmp_path / "disk") as disk:
+        out = (disk or tmp_path / "disk") / "g.h5"
+        journal = out.with_name("g.h5.journal")
+        if disk is not None:  # room for about half the journal
+            stat = os.statvfs(disk)
+            free = stat.f_bavail * stat.f_frsize
+            (disk / "filler").write_bytes(b"\0" * (free - journal_size // 2))
+            res = cw("sweep", GROUND, "-o", out, *SMALL, check=False)
+        else:  # no tmpfs here: the same failure injected after half the journal
+            code = ("from crosswind_cli.sweep import execution as ex\n"
+                    f"limit = {journal_size // 2}\n"
+                    "flush = ex.Journal._sync\n"
+                    "def full(self, force=False):\n"
+                    "    if self._fh.tell() > limit:\n"
+                    "        raise OSError(errno.ENOSPC, 'No space left on device')\n"
+                    "    flush(self, force)\n"
+                    "ex.Journal._sync = full\n"
+                    "def write(path, data):\n"
+                    "    raise AssertionError('the sweep went on past its full journal')\n")
+            res = _run_patched(code, ["sweep", GROUND, "-o", out, *SMALL])
+        text = res.stdout + res.stderr
+        assert res.returncode == 4, text
+        assert "Traceback" not in text and f"{journal}: cannot append to the sweep's journal" in text, text
+        assert "the disk is full" in text and "--resume" in text and "finished points are kept" in text, text
+        assert not out.exists() and 0 < journal.stat().st_size <= journal_size
+        if disk is not None:
+            (disk / "filler").unlink()
         _resume_equals(out, reference)
 
 

@@ -16,23 +16,30 @@ from crosswind_cli.cli.app import app
 from crosswind_cli.coupling.verification import Beam, simply_supported_beam_file
 
 
-def traffic_config(tmp_path, duration=5.0, **traffic):
-    simply_supported_beam_file(tmp_path, Beam(40.0, 2.06e11, 0.5, 1.0e4), n_elements=20, name="beam.yaml")
-    cfg = {
+def beam_traffic(folder, duration=5.0, n_modes=10, comfort=True) -> dict:
+    """The 40 m beam (its FE file written into ``folder``) with two lanes 4 m apart in opposite
+    directions and three vehicles of three types, ``duration`` s in a steady 8 m/s wind."""
+    simply_supported_beam_file(folder, Beam(40.0, 2.06e11, 0.5, 1.0e4), n_elements=20, name="beam.yaml")
+    return {
         "vehicle": None,
         "wind": {"mean_speed": 8.0, "gust": None},
         "road": {"kind": "line", "length": 256.0},
         "assessment": {"window": "all"},
         "simulation": {"duration": duration, "distance": None},
-        "comfort": {"enabled": True},
-        "bridge": {"model": {"kind": "fe_file", "path": "beam.yaml"}, "n_modes": 10,
+        "comfort": {"enabled": comfort},
+        "bridge": {"model": {"kind": "fe_file", "path": "beam.yaml"}, "n_modes": n_modes,
                    "crossing": {"approach_length": 15.0}},
         "traffic": {"lanes": [{"offset": -2.0, "direction": "forward"}, {"offset": 2.0, "direction": "backward"}],
                     "vehicles": [{"type": "two_axle_lorry", "lane": 1, "speed": "72 km/h"},
                                  {"type": "van", "lane": 2, "speed": "60 km/h", "start_time": 0.2},
                                  {"type": "car", "lane": 1, "speed": "72 km/h", "start_time": 2.5}],
-                    "exit_length": 10.0, **traffic},
+                    "exit_length": 10.0},
     }
+
+
+def traffic_config(tmp_path, duration=5.0, **traffic):
+    cfg = beam_traffic(tmp_path, duration)
+    cfg["traffic"].update(traffic)
     path = tmp_path / "traffic.yaml"
     path.write_text(yaml.safe_dump(cfg))
     return path
@@ -147,3 +154,19 @@ print(json.dumps({{"vertical": r.bridge.midspan_vertical[::50].tolist(),
     for a, b in zip(interpreted["y"], jitted["y"], strict=True):
         np.testing.assert_allclose(a, b, rtol=1e-9, atol=1e-12)
     json.dumps(jitted)
+
+
+def test_wind_of_a_traffic_config_is_the_field_its_run_drives_through(tmp_path):
+    """`cw wind` of a traffic config (part 15: an AttributeError): both approaches and the deck
+    over the whole run, the field the run uses (coupling.traffic.traffic_wind_field)."""
+    from crosswind_cli.results.reading import read_file
+
+    cfg = traffic_config(tmp_path)
+    data = yaml.safe_load(cfg.read_text())
+    data["wind"]["turbulence"] = {"spacing": 5.0}
+    cfg.write_text(yaml.safe_dump(data))
+    out = tmp_path / "w.h5"
+    res = CliRunner().invoke(app, ["wind", str(cfg), "-o", str(out)])
+    assert res.exit_code == 0, res.output
+    wind = read_file(out).groups["wind"].arrays
+    assert wind["x"][-1] >= 2 * 15.0 + 40.0 and wind["t"][-1] >= 5.0  # approach, deck, approach; the run

@@ -77,6 +77,9 @@ def test_sweeps_by_label(files):
     with _tree(files["grid"]) as tree:
         p = tree["points"].to_dataset()
         assert p["max_abs_ltr_v"].dims == ("point_id",)
+        # one table over point_id: the speeds are a coordinate along it, not a dimension (issue 24)
+        assert dict(p.sizes) == {"point_id": 4} and len(p.to_dataframe()) == 4
+        assert "vehicle_speed_kmh" in p.coords and p["vehicle_speed_kmh"].dims == ("point_id",)
         first = str(p["point_id"].values[0])
         assert float(p["max_abs_ltr_v"].sel(point_id=first)) == float(p["max_abs_ltr_v"][0])
         assert p["wind_gust_speed"].attrs["config_key"] == "wind.gust.speed"

@@ -59,7 +59,7 @@ def _is_type_checking(node) -> bool:
 # the layers, lowest first (docs/architecture.md); a module imports only from its own layer and
 # the ones below. A name is a module or a package (everything under it); the longest match counts.
 LAYERS: list[tuple[str, tuple[str, ...]]] = [
-    ("core", ("version", "errors", "constants", "seeds", "atomic", "cache", "values")),
+    ("core", ("version", "errors", "constants", "seeds", "atomic", "cache", "values", "numba_cache")),
     ("config", ("config",)),
     ("inputs", ("aerodynamics", "wind", "road", "traffic")),
     ("criteria", ("comfort", "assessment")),
