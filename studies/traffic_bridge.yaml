@@ -51,19 +51,19 @@ thesis:
 discussion: |
   The thesis has no traffic result to compare with; the statements above are this study's own
   questions. The hand estimate holds: in every realisation at 10 and 15 m/s the traffic's mean
-  midspan deflection (about -0.02 to -0.036 m with 62-72 vehicles on the deck) is within 3-14 %
+  midspan deflection (about -0.02 to -0.036 m with 61-81 vehicles on the deck) is within 3-14 %
   of the vehicles' weights times the modal static flexibility at their places, the remainder
   being the dynamic part and the 50 modes' truncation. The traffic changes the bridge's
   response more than its weight alone would suggest: at 10 m/s the r.m.s. of the midspan
-  lateral displacement and torsion rise about five-fold (median x 5.2 and x 5.2 over four
-  realisations) and the vertical by half (x 1.5); at 15 m/s x 2.3, x 3.4 and x 0.97. The
+  lateral displacement rises about three-fold and the torsion five-fold (median x 2.9 and x 5.3 over four
+  realisations) and the vertical by half (x 1.5); at 15 m/s x 2.1, x 3.2 and x 1.01. The
   vehicles carry their own side forces and rolling moments to the deck through their tyres,
   at the road surface and off the deck's axis, and change the deck's own loads through the
   influence factors; at 15 m/s the wind's buffeting of the deck grows faster than these, and the
-  traffic thins out (a sixth of the cars and a quarter of the vans leave their lanes). Against the practical
+  traffic thins out (a sixth of the cars and a third of the vans leave their lanes). Against the practical
   method of 8.6.3 the probe lorry's verdicts do not change: at 10 m/s it holds its lane, has no
   accident at the towers or on the deck, and its max |LTR_v| by the practical method, alone on
-  the bridge and in the traffic differ by at most 0.0075; at 15 m/s the three agree as well, but
+  the bridge and in the traffic differ by at most 0.011; at 15 m/s the three agree as well, but
   they agree that the lorry is lost before the towers in three realisations of four (cw's
   driver, trim driver included, does not hold the laden lorry in this turbulent wind at
   80 km/h: studies/driver_lane_offset.md, studies/tower_accident_speed.md), and at 25 m/s no
@@ -71,7 +71,7 @@ discussion: |
   traffic does not make the practical method unsafe for a single lorry here, and the
   question the 25 m/s case asks cannot be answered by this driver model: there the answer a
   bridge operator needs is the closure the vehicle-type study's accident wind speeds give.
-  The cars' and vans' many course deviations at 15 m/s (159 and 64 window verdicts over four
+  The cars' and vans' many course deviations at 15 m/s (152 and 60 window verdicts over four
   realisations) and the empty box lorry's axle overturning at 10 m/s are those of their derived
   coefficient sets and of the thesis lorry's driver scaled by wheelbase (docs/assumptions.md,
   "Vehicle types" and "Traffic"), not measured behaviour. The run holds some 4 GB of vehicle
