@@ -362,4 +362,5 @@ def test_cw_vehicles_lists_the_five_types_with_their_sets_and_sources():
     text = ok(invoke(["vehicles"])).stdout
     for name in (*TYPES, *COEFFICIENT_PRESETS):
         assert name in text
+    text = ok(invoke(["vehicles", "--long"])).stdout  # the sources (part 15: off the default table's width)
     assert "thesis Table 4.1" in text and "derived from thesis Table 4.1 for the car" in text
