@@ -151,6 +151,10 @@ def simulate(case: CaseConfig, seed: int | None = None, base_dir=None, road_seed
 
         run = simulate_crossing(case, seed, base_dir, vehicle_acts_on_deck=vehicle_acts_on_deck, road_seed=road_seed)
         return RunResult(kind="crossing", seed=seed, vehicle=run.vehicle, bridge=run.bridge, iterations=run.iterations)
+    if case.vehicle.articulated:
+        from .vehicle.articulated.simulate import simulate_articulated
+
+        return RunResult(kind="ground", seed=seed, vehicle=simulate_articulated(case, seed, road_seed=road_seed))
     return RunResult(kind="ground", seed=seed, vehicle=simulate_ground(case, seed, road_seed=road_seed))
 
 

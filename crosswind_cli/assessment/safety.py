@@ -87,6 +87,54 @@ def load_transfer_ratios(wheel_fz: np.ndarray) -> tuple[np.ndarray, np.ndarray, 
     return ltr_f, ltr_r, ltr_v
 
 
+def unit_ltr(right: np.ndarray, left: np.ndarray) -> np.ndarray:
+    """The load transfer ratio (left - right) / (left + right) of a group of wheels from its
+    right and left wheels' summed normal forces [N] (4.54 for any group: an articulated lorry's
+    unit, or all its wheels), held through a hop as :func:`load_transfer_ratios` holds it [-]."""
+    total = left + right
+    floor = HOP_FRACTION * float(np.median(total)) if total.size else 0.0
+    return _ratio(left - right, total, floor)
+
+
+def combination_criteria(t: np.ndarray, trailer_lateral: np.ndarray, articulation: np.ndarray,
+                         articulation_rate: np.ndarray, ltr_combination: np.ndarray, sel: np.ndarray,
+                         reference: str, limit: float) -> dict[str, float | bool]:
+    """An articulated lorry's own metrics in the window ``sel`` (``SafetyMetrics``'s
+    ``max_abs_ltr_combination`` .. ``time_jackknife``).
+
+    Parameters
+    ----------
+    t : ndarray (n,)
+        Time [s].
+    trailer_lateral : ndarray (n,)
+        The trailer cg's lateral offset from its place at the start [m].
+    articulation, articulation_rate : ndarray (n,)
+        The articulation angle [rad] and its rate [rad/s].
+    ltr_combination : ndarray (n,)
+        The LTR over all the wheels [-].
+    sel : ndarray (n,) of bool
+        The window's samples.
+    reference : {'window_entry', 'lane_centre'}
+        What the trailer's course deviation is measured from (as the tractor's).
+    limit : float
+        The jack-knife angle [rad].
+
+    Returns
+    -------
+    dict
+        The fields' values.
+    """
+    offset = np.asarray(trailer_lateral, dtype=float)
+    lat = np.abs(offset[sel] - window_reference(offset, sel)[sel]) if reference == "window_entry" \
+        else np.abs(offset[sel])
+    gamma = np.abs(articulation[sel])
+    jack = gamma > limit
+    return {"max_abs_ltr_combination": float(np.abs(ltr_combination[sel]).max()),
+            "max_lateral_trailer": float(lat.max()), "max_abs_articulation": float(gamma.max()),
+            "max_abs_articulation_rate": float(np.abs(articulation_rate[sel]).max()),
+            "jackknife": bool(jack.any()), "time_jackknife": _first_time(t[sel], jack)}
+
+
 RUN_STATUSES = ("ok", "rolled_over", "left_lane", "lost_before_window", "failed_numerics")
 """How a run ended, as points record it (``status``):
 
@@ -141,6 +189,19 @@ class SafetyMetrics:
     loss_friction_use : float
         The larger of the two axles' friction use |sum F_y| / (mu sum F_z) over the
         ``LOSS_LOOKBACK`` before the loss [-], NaN when not lost.
+    max_abs_ltr_combination : float
+        An articulated lorry's largest |LTR| of all its wheels together (4.54 over both units)
+        [-]; NaN for a rigid vehicle. (For an articulated lorry ``max_abs_ltr_f`` and
+        ``max_abs_ltr_r`` are its tractor's and its trailer's, per unit, and ``max_abs_ltr_v``
+        the larger of the two: the combination overturns when either unit does.)
+    max_lateral_trailer : float
+        The trailer's course deviation, as ``max_lateral`` of its cg [m]; NaN for a rigid vehicle.
+    max_abs_articulation, max_abs_articulation_rate : float
+        Largest |articulation angle| [rad] and |its rate| [rad/s]; NaN for a rigid vehicle.
+    jackknife : bool
+        The articulation angle passed its limit (docs/articulated.md); False for a rigid vehicle.
+    time_jackknife : float
+        When first [s], NaN if never.
 
     References
     ----------
@@ -173,6 +234,12 @@ class SafetyMetrics:
     time_lost: float = math.nan  # [s] when the cg left its lane (or the vehicle rolled over), NaN if never
     loss_cause: str = ""  # LOSS_CAUSES: why the vehicle was lost ('' when it was not)
     loss_friction_use: float = math.nan  # [-] the larger axle's friction use |sum F_y| / (mu sum F_z) before the loss
+    max_abs_ltr_combination: float = math.nan  # [-] an articulated lorry's, all its wheels; NaN for a rigid one
+    max_lateral_trailer: float = math.nan  # [m] the trailer's course deviation
+    max_abs_articulation: float = math.nan  # [rad]
+    max_abs_articulation_rate: float = math.nan  # [rad/s]
+    jackknife: bool = False  # the articulation angle passed its limit
+    time_jackknife: float = math.nan  # [s], NaN if never
 
     def as_dict(self) -> dict[str, float | bool | str]:
         """The metrics as a dict.
@@ -233,6 +300,12 @@ METRIC_UNITS = {
     "time_lost": "s",
     "loss_cause": "",
     "loss_friction_use": "1",
+    "max_abs_ltr_combination": "1",
+    "max_lateral_trailer": "m",
+    "max_abs_articulation": "rad",
+    "max_abs_articulation_rate": "rad/s",
+    "jackknife": "1",
+    "time_jackknife": "s",
 }
 
 LOSS_CAUSES = ("rollover", "tyre_saturation_front", "tyre_saturation_rear", "driver_loop")

@@ -54,8 +54,11 @@ class _FolderPath(type(Path())):
     :func:`_check_output` refuses it instead of writing a file of the folder's name."""
 
 
-def output_file(value: str) -> Path:
-    """``-o``'s parser for an output *file*: a path ending in a separator names a folder."""
+def output_file(value: str | Path) -> Path:
+    """``-o``'s parser for an output *file*: a path ending in a separator names a folder. (Typer
+    0.29 passes a command's default, a ``Path``, through the parser too: taken as it is.)"""
+    if isinstance(value, Path):
+        return value
     if value.endswith(("/", os.sep)) or Path(value).name in ("", ".", ".."):
         return _FolderPath(value)
     return Path(value)

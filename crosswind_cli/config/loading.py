@@ -29,7 +29,7 @@ def _format_loc(loc: Sequence[Any]) -> str:
         else:
             # pydantic puts the tag of a tagged union in the location; drop it
             if item in {"smooth", "line", "plane", "grid", "critical", "function-after", "tuple[float, float]", "float",
-                        "str", "int", "bool"}:
+                        "str", "int", "bool", "rigid", "articulated"}:
                 continue
             if isinstance(item, str) and item.startswith(("function-", "literal[")):
                 continue

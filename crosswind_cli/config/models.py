@@ -16,9 +16,18 @@ from __future__ import annotations
 import math
 from typing import Annotated, Any, Literal
 
-from pydantic import Field, ValidationInfo, field_validator, model_serializer, model_validator
+from pydantic import (
+    Discriminator,
+    Field,
+    Tag,
+    ValidationInfo,
+    field_validator,
+    model_serializer,
+    model_validator,
+)
 
-from ..constants import CRITERIA
+from ..constants import COMBINATION_CRITERIA, CRITERIA
+from .articulated import ArticulatedParameters
 from .base import StrictModel, or_string
 from .bridge import BridgeConfig
 from .driver import DriverConfig
@@ -184,12 +193,24 @@ class VehicleParameters(StrictModel):
         return front, rear
 
 
+def _vehicle_kind(value: Any) -> str:
+    """The tag of ``vehicle.parameters``: an articulated lorry's mapping has its units'."""
+    if isinstance(value, ArticulatedParameters):
+        return "articulated"
+    if isinstance(value, dict) and any(k in value for k in ("tractor", "trailer", "coupling")):
+        return "articulated"
+    return "rigid"
+
+
 class VehicleConfig(StrictModel):
-    """The vehicle (thesis 4.2): a preset (or the user's own file) and its forward speed."""
+    """The vehicle (thesis 4.2): a preset (or the user's own file) and its forward speed; a
+    rigid two-axle vehicle (the thesis lorry and the part-12 types) or an articulated lorry
+    (part 18, docs/articulated.md), told apart by its file's parameters."""
 
     source: str = Field(
         "two_axle_lorry",
-        description="Vehicle data: a packaged preset name (two_axle_lorry) or the path of a vehicle YAML "
+        description="Vehicle data: a packaged preset name (two_axle_lorry, the other rigid types and the "
+        "articulated lorries articulated_laden, articulated_empty: `cw vehicles`) or the path of a vehicle YAML "
         "file (format in docs/presets.md) [-].",
     )
     speed: Speed = Field(
@@ -198,10 +219,19 @@ class VehicleConfig(StrictModel):
         le=100.0,
         description="Constant forward speed [m/s]; also accepts strings such as '100 km/h'.",
     )
-    parameters: VehicleParameters = Field(
+    parameters: Annotated[
+        Annotated[VehicleParameters, Tag("rigid")] | Annotated[ArticulatedParameters, Tag("articulated")],
+        Discriminator(_vehicle_kind),
+    ] = Field(
         default_factory=dict,  # type: ignore[arg-type]
-        description="Physical parameters; keys given here override the source's values (SI units, see each key).",
+        description="Physical parameters; keys given here override the source's values (an articulated lorry's "
+        "per unit: tractor, trailer, coupling, each key merged into the source's; SI units, see each key).",
     )
+
+    @property
+    def articulated(self) -> bool:
+        """Whether the vehicle is an articulated lorry (a tractor and a semi-trailer)."""
+        return isinstance(self.parameters, ArticulatedParameters)
 
     @field_validator("source")
     @classmethod
@@ -219,13 +249,24 @@ class VehicleConfig(StrictModel):
         source = info.data.get("source")
         if source is None:  # the source itself failed; its error is reported
             return value if value is not None else {}
-        if isinstance(value, VehicleParameters):
+        if isinstance(value, (VehicleParameters, ArticulatedParameters)):
             return value
         if value is None:
             value = {}
         if not isinstance(value, dict):
             return value  # let the model report the type
-        return {**load_vehicle_source(source, _base_dir(info)), **value}
+        return _merged(load_vehicle_source(source, _base_dir(info)), value)
+
+
+def _merged(base: dict, given: dict) -> dict:
+    """``base`` with ``given``'s keys over it, nested mappings merged key by key (an
+    articulated lorry's ``trailer: {body_mass: ...}`` changes that one entry; a list, such as
+    a unit's ``axles``, is replaced whole)."""
+    out = dict(base)
+    for key, value in given.items():
+        old = out.get(key)
+        out[key] = _merged(old, value) if isinstance(old, dict) and isinstance(value, dict) else value
+    return out
 
 
 # --------------------------------------------------------------------------------------
@@ -693,22 +734,33 @@ class AerodynamicsConfig(StrictModel):
         json_schema_extra=or_string("deck", "ground", what="a preset ('ground', 'deck') or a YAML / CSV file's path"),
     )
 
+    trailer: CoefficientSet | None = Field(
+        None, description="An articulated lorry's semi-trailer's coefficient set (its `vehicle` set is then the "
+        "tractor's); same forms as `vehicle`; when not given, the vehicle file's own `aerodynamics.trailer`; null "
+        "for a rigid vehicle [-].")
+    trailer_on_deck: CoefficientSet | None = Field(
+        None, description="The semi-trailer's set on a bridge deck; when not given, the vehicle file's own "
+        "`aerodynamics.trailer_on_deck`, else `trailer` [-].")
+
     admittance: VehicleAdmittance | None = Field(
         None, description="How the vehicle's loads take the turbulence, tag 'kind': null for the thesis's "
         "quasi-steady loads on the wind at one point (4.3.3); 'spatial_average' the field averaged over the body; "
         "'first_order' Baker's weighting function (docs/config.md \"Vehicle aerodynamic admittance\") [-].")
 
-    @field_validator("vehicle", "vehicle_on_deck", mode="before")
+    @field_validator("vehicle", "vehicle_on_deck", "trailer", "trailer_on_deck", mode="before")
     @classmethod
     def _resolve(cls, value: Any, info: ValidationInfo) -> Any:
-        return _load_coefficients(value, info)
+        return value if value is None else _load_coefficients(value, info)
 
     @model_serializer(mode="wrap")
     def _dump(self, handler: Any) -> Any:
-        # no admittance leaves no trace (the config hash of every config written before it existed)
+        # no admittance, no trailer leave no trace (the config hash of every config written
+        # before they existed)
         data = handler(self)
-        if isinstance(data, dict) and self.admittance is None:
-            data.pop("admittance", None)
+        if isinstance(data, dict):
+            for key in ("admittance", "trailer", "trailer_on_deck"):
+                if getattr(self, key) is None:
+                    data.pop(key, None)
         return data
 
 
@@ -866,8 +918,8 @@ class GridSweep(StrictModel):
     )
 
 
-Criterion = Literal[CRITERIA]  # the names of constants.CRITERIA
-ALL_CRITERIA: tuple[str, ...] = CRITERIA
+Criterion = Literal[CRITERIA + COMBINATION_CRITERIA]  # the names of constants.CRITERIA and COMBINATION_CRITERIA
+ALL_CRITERIA: tuple[str, ...] = CRITERIA  # the default searched (a rigid vehicle's); jackknife when named
 
 
 class CriticalComparison(StrictModel):
@@ -1239,7 +1291,32 @@ class CaseConfig(StrictModel):
                 )
         if self.wind.turbulence is not None and self.wind.mean_speed <= 0:
             raise ValueError("wind.turbulence needs a positive wind.mean_speed (the spectra scale with it)")
+        self._check_articulated()
         return self
+
+    def _check_articulated(self) -> None:
+        """What an articulated lorry needs of the case, and a rigid vehicle must not be given."""
+        aero = self.aerodynamics
+        if self.vehicle is None or not self.vehicle.articulated:
+            for key in ("trailer", "trailer_on_deck"):
+                if getattr(aero, key) is not None:
+                    raise ValueError(f"aerodynamics.{key}: the vehicle ({self.vehicle.source if self.vehicle else 'none'}) "
+                                     "has no semi-trailer; give it only for an articulated lorry")
+            return
+        if aero.trailer is None:
+            raise ValueError(f"aerodynamics.trailer: the articulated lorry ({self.vehicle.source}) needs its "
+                             "semi-trailer's coefficient set (its file names none)")
+        if aero.trailer_on_deck is None:
+            aero.trailer_on_deck = aero.trailer
+        if self.simulation.start != "rest":
+            raise ValueError("simulation.start: the articulated lorry starts from rest (its steady course in the wind "
+                             "is not solved yet); give simulation.start: rest")
+        if self.bridge is not None:
+            raise ValueError("vehicle.source: the articulated lorry runs on the ground and past towers; crossing a "
+                             "bridge is not built yet (docs/articulated.md, 'Limitations')")
+        if self.aerodynamics.admittance is not None:
+            raise ValueError("aerodynamics.admittance: the articulated lorry takes its loads quasi-steadily on the "
+                             "wind at each unit (the thesis's, 4.3.3); give admittance: null")
 
     @model_validator(mode="after")
     def _heights(self):

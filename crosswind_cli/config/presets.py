@@ -23,7 +23,11 @@ _DATA = resources.files("crosswind_cli") / "data"
 
 VEHICLE_PRESETS = tuple(sorted(p.name[: -len(".yaml")] for p in (_DATA / "vehicles").iterdir()
                                if p.name.endswith(".yaml")))
-"""The packaged vehicles: every ``crosswind_cli/data/vehicles/<name>.yaml``."""
+"""The packaged rigid vehicles: every ``crosswind_cli/data/vehicles/<name>.yaml``."""
+ARTICULATED_PRESETS = tuple(sorted((p.name[: -len(".yaml")] for p in (_DATA / "articulated").iterdir()
+                                    if p.name.endswith(".yaml")), key=lambda n: (not n.endswith("laden"), n)))
+"""The packaged articulated lorries (part 18): every ``crosswind_cli/data/articulated/<name>.yaml``,
+the laden one first."""
 
 THESIS_COEFFICIENT_PRESETS = ("ground", "deck")
 """The thesis's own sets: Table 4.1 (the lorry moving on the ground) and Table 6.4 (on the deck)."""
@@ -50,6 +54,9 @@ COEFFICIENT_PRESETS = _coefficient_presets()
 SHIELDING_PRESETS = ("thesis_tower",)
 AERODYNAMICS_KEYS = ("vehicle", "vehicle_on_deck")
 """The keys of a vehicle file's ``aerodynamics`` mapping: the vehicle's own coefficient sets."""
+TRAILER_AERODYNAMICS_KEYS = ("trailer", "trailer_on_deck")
+"""The further keys of an articulated lorry's file (``vehicle``, ``vehicle_on_deck``: the tractor's
+sets; these the semi-trailer's)."""
 
 
 @functools.lru_cache(maxsize=32)
@@ -141,11 +148,14 @@ def load_vehicle_source(ref: str, base_dir: Path | str | None = None) -> dict[st
 def _vehicle_file(ref: str, base_dir: Path | str | None) -> tuple[dict[str, Any], Path | None]:
     """A vehicle preset's or file's mapping and the file's path (None for a preset)."""
     text = _preset_text("vehicles", ref)
+    if text is None:
+        text = _preset_text("articulated", ref)
     where, path = f"preset '{ref}'", None
     if text is None:
         if not (ref.endswith((".yaml", ".yml")) or "/" in ref):
             raise ValueError(
-                f"unknown vehicle preset {ref!r}; presets: {', '.join(VEHICLE_PRESETS)}, or give a YAML file path"
+                f"unknown vehicle preset {ref!r}; presets: {', '.join(VEHICLE_PRESETS + ARTICULATED_PRESETS)}, or "
+                "give a YAML file path"
             )
         text, path = _read_user_file(ref, base_dir)
         where = str(path)
@@ -153,6 +163,12 @@ def _vehicle_file(ref: str, base_dir: Path | str | None) -> tuple[dict[str, Any]
     if not isinstance(data, dict) or not isinstance(data.get("parameters"), dict):
         raise ValueError(f"{where}: a vehicle file needs a 'parameters' mapping")
     return data, path
+
+
+def _is_articulated(data: dict[str, Any]) -> bool:
+    """Whether a vehicle file's mapping is an articulated lorry's (its parameters per unit)."""
+    params = data.get("parameters")
+    return isinstance(params, dict) and any(k in params for k in ("tractor", "trailer", "coupling"))
 
 
 def load_vehicle_aerodynamics(ref: str, base_dir: Path | str | None = None) -> dict[str, Any]:
@@ -197,8 +213,9 @@ def _own_sets(ref: str, data: dict[str, Any], path: Path | None) -> dict[str, An
     aero = data.get("aerodynamics")
     if aero is None:
         return {}
-    if not isinstance(aero, dict) or any(k not in AERODYNAMICS_KEYS for k in aero):
-        raise ValueError(f"{where}: 'aerodynamics' must be a mapping with the keys {', '.join(AERODYNAMICS_KEYS)} "
+    keys = AERODYNAMICS_KEYS + (TRAILER_AERODYNAMICS_KEYS if _is_articulated(data) else ())
+    if not isinstance(aero, dict) or any(k not in keys for k in aero):
+        raise ValueError(f"{where}: 'aerodynamics' must be a mapping with the keys {', '.join(keys)} "
                          f"(coefficient presets: {', '.join(COEFFICIENT_PRESETS)}, or a YAML / CSV file's path)")
     out: dict[str, Any] = {}
     for key, value in aero.items():
@@ -251,12 +268,13 @@ def with_vehicle_aerodynamics(data: Any, base_dir: Path | str | None = None,
     aero = data.get("aerodynamics", {})
     if not isinstance(source, str) or not isinstance(aero, dict):
         return data
-    if all(k in aero for k in AERODYNAMICS_KEYS):
-        return data
     try:
         vehicle_data, path = _vehicle_file(source, base_dir)
     except ValueError:
         return data  # reported under vehicle.source
+    if all(k in aero for k in AERODYNAMICS_KEYS + (TRAILER_AERODYNAMICS_KEYS if _is_articulated(vehicle_data)
+                                                   else ())):
+        return data
     try:
         own = _own_sets(source, vehicle_data, path)
     except ValueError as exc:

@@ -3,10 +3,12 @@ ended, and for a crossing or the bridge alone the bridge's midspan response."""
 
 from __future__ import annotations
 
+import math
+
 import numpy as np
 
 from ..config.models import CaseConfig
-from ..constants import CRITERIA
+from ..constants import COMBINATION_CRITERIA, CRITERIA
 from ..simulation import RunResult
 
 
@@ -72,9 +74,15 @@ def run_summary(result: RunResult, case: CaseConfig) -> str:
         f"max|LTR_f| {m.max_abs_ltr_f:.3f}, max|LTR_r| {m.max_abs_ltr_r:.3f}, "
         f"course deviation {m.max_lateral:.3f} m ({case.assessment.deviation_reference.replace('_', ' ')}), "
         f"lane offset {m.max_lane_offset:.3f} m, max|yaw| {m.max_abs_yaw:.4f} rad")
+    if not math.isnan(m.max_abs_ltr_combination):
+        lines.append(
+            f"articulated: max|LTR| tractor {m.max_abs_ltr_f:.3f}, trailer {m.max_abs_ltr_r:.3f}, all wheels "
+            f"{m.max_abs_ltr_combination:.3f}; trailer course deviation {m.max_lateral_trailer:.3f} m; "
+            f"articulation max {math.degrees(m.max_abs_articulation):.2f} deg, "
+            f"{math.degrees(m.max_abs_articulation_rate):.2f} deg/s")
     if m.status != "ok":
         lines.append(f"status {m.status}: {STATUS_TEXT[m.status]} at t = {m.time_lost:.3f} s{cause}")
-    verdicts = [c for c in CRITERIA if m.failed(c)]
+    verdicts = [c for c in CRITERIA + COMBINATION_CRITERIA if m.failed(c)]
     lines.append("accidents: " + (", ".join(verdicts) if verdicts else "none"))
     return "\n".join(lines)
 

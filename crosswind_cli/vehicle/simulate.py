@@ -15,19 +15,24 @@ from ..assessment.ride import ComfortResult, assess_comfort, comfort_not_evaluat
 from ..assessment.safety import (
     SafetyMetrics,
     assess_safety,
+    combination_criteria,
     load_transfer_ratios,
     loss_cause,
     not_assessed,
+    unit_ltr,
 )
 from ..cache import KeyedCache, cache_key
 from ..config.models import CaseConfig
 from ..config.units import kmh
+from ..constants import JACKKNIFE_ANGLE
 from ..errors import ConfigError
 from ..road.roughness import RoadGrid, build_road
 from ..seeds import STREAM_ROAD, STREAM_WIND, stream_rng
 from ..wind.inputs import build_wind_input
 from ..wind.turbulence import cached_field
 from . import layout as L
+from .articulated import layout as A
+from .articulated.layout import END_JACKKNIFED
 from .kernel import integrate_vehicle
 from .model import pack_parameters, place_road, road_arrays, starting_state
 from .steady_wind import steady_demand
@@ -83,6 +88,34 @@ HISTORY_CHANNELS: dict[str, tuple[int | slice, str, str]] = {
 TOWER_CHANNELS: dict[str, tuple[int | slice, str, str]] = {
     "tower_z_vt": (L.O_ZVT, "m", "vehicle head past the nearest tower's downstream boundary z_vt (8.4)"),
     "shielding_ratio": (slice(L.O_SR, L.O_SR + 5), "1", "shielding ratios SR_S, SR_L, SR_P, SR_Y, SR_R applied"),
+}
+
+ARTICULATED_CHANNELS: dict[str, tuple[int | slice, str, str]] = {
+    "trailer_X": (A.OA_X2, "m", "trailer cg position along the road, earth frame"),
+    "trailer_Y": (A.OA_Y2, "m", "trailer cg lateral position, earth frame (left positive)"),
+    "trailer_Z": (A.OA_Z2, "m", "trailer cg height above the mean road plane"),
+    "trailer_roll": (A.OA_ROLL2, "rad", "trailer roll angle"),
+    "trailer_pitch": (A.OA_PITCH2, "rad", "trailer pitch angle"),
+    "trailer_yaw": (A.OA_YAW2, "rad", "trailer yaw angle"),
+    "trailer_vY": (A.OA_VY2_EARTH, "m/s", "trailer cg lateral velocity, earth frame"),
+    "articulation": (A.OA_ARTICULATION, "rad", "articulation angle, tractor yaw less trailer yaw"),
+    "articulation_rate": (A.OA_ARTICULATION_RATE, "rad/s", "articulation angle's rate"),
+    "coupling_force": (slice(A.OA_HITCH_F, A.OA_HITCH_F + 3), "N", "the fifth wheel's force on the trailer, earth X, Y, Z"),
+    "coupling_roll": (A.OA_ROLL_COUPLING, "rad", "trailer roll relative to the tractor about its x axis"),
+    "trailer_relative_wind_speed": (A.OA_U_REL2, "m/s", "trailer's relative wind speed"),
+    "trailer_relative_wind_yaw": (A.OA_YAW_WIND2, "deg", "trailer's relative wind yaw angle"),
+}
+"""An articulated lorry's further histories (the tractor's are the lorry's, ``HISTORY_CHANNELS``);
+its trailer's wheel sets' (right, left per axle, front to rear) are ``TRAILER_WHEEL_CHANNELS``."""
+TRAILER_WHEEL_CHANNELS: dict[str, tuple[int, str, str]] = {
+    "trailer_wheel_Fz": (A.OA_FZ2, "N", "trailer tyre normal forces, per axle right then left, front to rear"),
+    "trailer_wheel_Fy": (A.OA_FY2, "N", "trailer tyre lateral (Dugoff) forces, wheel frame"),
+    "trailer_wheel_Z": (A.OA_ZW2, "m", "trailer wheel-centre heights, earth frame"),
+    "trailer_wheel_Y": (A.OA_YW2, "m", "trailer wheel-centre lateral positions, earth frame"),
+}
+TRAILER_TOWER_CHANNELS: dict[str, tuple[int | slice, str, str]] = {
+    "trailer_tower_z_vt": (A.OA_ZVT2, "m", "trailer head past the nearest tower's downstream boundary z_vt (8.4)"),
+    "trailer_shielding_ratio": (slice(A.OA_SR2, A.OA_SR2 + 5), "1", "trailer's shielding ratios SR_S .. SR_R applied"),
 }
 
 
@@ -307,6 +340,10 @@ def check_time_step(case: CaseConfig, p: np.ndarray | None = None, wind=None, wh
     """
     from .stability import stable_time_step
 
+    if case.vehicle.articulated:
+        from .articulated.model import check_combination_time_step
+
+        return check_combination_time_step(case, where=where)
     if p is None:
         wind = build_wind_input(case.wind, None, case.mean_wind_speed)
         p = pack_parameters(case, wind)
@@ -397,6 +434,9 @@ def simulate_ground(case: CaseConfig, seed: int | None = None, road_seed: int | 
     if case.bridge is not None:
         raise ValueError("simulate_ground: the case has a bridge; run it with crosswind_cli.simulation.simulate")
     seed = case.seed if seed is None else int(seed)
+    if case.vehicle.articulated:
+        raise ValueError("simulate_ground: the case's vehicle is an articulated lorry; run it with "
+                         "crosswind_cli.simulation.simulate")
     p, road_z, road_geom, wind, s0 = prepare(case, seed, road_seed=road_seed)
     dt = case.simulation.time_step
     n_steps = int(round(case.end_time() / dt))
@@ -475,42 +515,60 @@ def assess_run(case: CaseConfig, history: dict[str, np.ndarray], end: int) -> Sa
         sel = tower_window_mask(case, history["body_X"])
     else:
         sel = (t >= window[0] - 1e-12) & (t <= window[1] + 1e-12)
-    i_lane = _first_index(np.abs(lateral) > 0.5 * case.assessment.lane_width)
+    half_lane = 0.5 * case.assessment.lane_width
+    trailer = history.get("trailer_lateral_displacement")
+    out_of_lane = np.abs(lateral) > half_lane
+    if trailer is not None:  # an articulated lorry leaves its lane when either unit does
+        out_of_lane |= np.abs(trailer) > half_lane
+    i_lane = _first_index(out_of_lane)
     i_event = i_lane
-    if end in (L.END_ROLLED_OVER, L.END_LEFT_ROAD) and i_event < 0:
+    if end in (L.END_ROLLED_OVER, L.END_LEFT_ROAD, END_JACKKNIFED) and i_event < 0:
         i_event = t.size - 1
     t_lost = float(t[i_event]) if i_event >= 0 else math.nan
     i_entry = _first_index(sel)
     cause: dict = {}
     if i_event >= 0:
-        steady = None
-        if case.mean_wind_speed > 0.0:
-            d = steady_demand(case.vehicle.parameters, case.aerodynamics.vehicle, case.mean_wind_speed,
-                              case.vehicle.speed, case.wind.air_density, direction=case.wind.road_angle)
-            steady = (d.front_use, d.rear_use)
-        why, use = loss_cause(t, history["wheel_Fy"], history["wheel_Fz"],
-                              tuple(mu for _, mu in case.vehicle.parameters.axle_tyres()), t_lost,
+        steady, mu = None, None
+        if trailer is not None:  # the tractor's axles (its wheels W1..W4): the driver's, that hold the course
+            mu = tuple(a.tyre_friction_coefficient for a in case.vehicle.parameters.tractor.axles)
+        else:
+            mu = tuple(mu for _, mu in case.vehicle.parameters.axle_tyres())
+            if case.mean_wind_speed > 0.0:
+                d = steady_demand(case.vehicle.parameters, case.aerodynamics.vehicle, case.mean_wind_speed,
+                                  case.vehicle.speed, case.wind.air_density, direction=case.wind.road_angle)
+                steady = (d.front_use, d.rear_use)
+        why, use = loss_cause(t, history["wheel_Fy"], history["wheel_Fz"], mu, t_lost,
                               end == L.END_ROLLED_OVER, offset=lateral, steady_use=steady)
         cause = {"loss_cause": why, "loss_friction_use": use}
     if i_entry < 0 or (0 <= i_event < i_entry):
         return dataclasses.replace(not_assessed("lost_before_window", t_end, t_lost), **cause)
-    metrics = assess_safety(t, lateral, history["yaw"], history["wheel_Fz"], window, case.assessment.thresholds,
+    wheel_fz = history["wheel_Fz"]
+    if trailer is not None:
+        wheel_fz = np.hstack([wheel_fz, history["trailer_wheel_Fz"]])
+    metrics = assess_safety(t, lateral, history["yaw"], wheel_fz, window, case.assessment.thresholds,
                             mask=sel, wind=history["wind_Y"], reference=case.assessment.deviation_reference,
                             ltr=(history["ltr_f"], history["ltr_r"], history["ltr_v"]) if "ltr_v" in history else None)
     status = "ok"
     changes: dict = {}
+    if trailer is not None:
+        changes |= combination_criteria(t, trailer, history["articulation"], history["articulation_rate"],
+                                        history["ltr_combination"], sel, case.assessment.deviation_reference,
+                                        JACKKNIFE_ANGLE)
     if end == L.END_ROLLED_OVER:
         status = "rolled_over"
         if sel[-1] and not metrics.overturning:  # it rolled over inside the window
             changes |= {"overturning": True, "time_overturning": t_end}
-    elif i_lane >= 0 or end == L.END_LEFT_ROAD:
+    elif i_lane >= 0 or end in (L.END_LEFT_ROAD, END_JACKKNIFED):
         status = "left_lane"
+        if end == END_JACKKNIFED and sel[-1] and not changes.get("jackknife"):  # jack-knifed inside the window
+            changes |= {"jackknife": True, "time_jackknife": t_end}
         if sel[i_event] and not metrics.course_deviation:  # it left its lane inside the window
             changes |= {"course_deviation": True, "time_course_deviation": t_lost}
     return dataclasses.replace(metrics, status=status, time_lost=t_lost, **changes, **cause)
 
 
-def vehicle_run(case: CaseConfig, seed: int, out: np.ndarray, s0: np.ndarray, end: int = L.END_COMPLETED) -> VehicleRun:
+def vehicle_run(case: CaseConfig, seed: int, out: np.ndarray, s0: np.ndarray, end: int = L.END_COMPLETED,
+                combination: tuple[int, float] | None = None) -> VehicleRun:
     """Histories, safety metrics and (when on) comfort of the kernel's output channels.
 
     Parameters
@@ -524,7 +582,13 @@ def vehicle_run(case: CaseConfig, seed: int, out: np.ndarray, s0: np.ndarray, en
     s0 : ndarray (layout.N_STATE,)
         The initial state (the lane position the lateral displacement is measured from).
     end : int
-        How the kernel ended the run (``layout.END_*``).
+        How the kernel ended the run (``layout.END_*``, ``articulated.layout.END_JACKKNIFED``).
+    combination : (int, float), optional
+        For an articulated lorry (``out`` its kernel's channels): its trailer's wheel sets and
+        its trailer's lateral position at the start [m]. Its ``ltr_f``, ``ltr_r`` are then its
+        tractor's and its trailer's (per unit, 4.54 over each unit's wheels), ``ltr_v`` the one
+        of larger magnitude at each instant (the combination overturns when either unit does),
+        ``ltr_combination`` over all its wheels.
 
     Returns
     -------
@@ -539,7 +603,10 @@ def vehicle_run(case: CaseConfig, seed: int, out: np.ndarray, s0: np.ndarray, en
     history = {name: out[:, col] for name, (col, _, _) in HISTORY_CHANNELS.items()}
     if case.towers is not None:
         history |= {name: out[:, col] for name, (col, _, _) in TOWER_CHANNELS.items()}
-    ltr_f, ltr_r, ltr_v = load_transfer_ratios(history["wheel_Fz"])
+    if combination is None:
+        ltr_f, ltr_r, ltr_v = load_transfer_ratios(history["wheel_Fz"])
+    else:
+        ltr_f, ltr_r, ltr_v = _combination_history(case, out, history, *combination)
     history["ltr_f"] = ltr_f
     history["ltr_r"] = ltr_r
     history["ltr_v"] = ltr_v
@@ -556,6 +623,23 @@ def vehicle_run(case: CaseConfig, seed: int, out: np.ndarray, s0: np.ndarray, en
                      comfort=comfort, end=end)
 
 
+def _combination_history(case: CaseConfig, out: np.ndarray, history: dict, n_sets: int, y0_trailer: float):
+    """An articulated lorry's further histories (written into ``history``) and its LTRs."""
+    history |= {name: out[:, col] for name, (col, _, _) in ARTICULATED_CHANNELS.items()}
+    history |= {name: out[:, col: col + n_sets] for name, (col, _, _) in TRAILER_WHEEL_CHANNELS.items()}
+    if case.towers is not None:
+        history |= {name: out[:, col] for name, (col, _, _) in TRAILER_TOWER_CHANNELS.items()}
+    history["trailer_lateral_displacement"] = history["trailer_Y"] - y0_trailer
+    _, _, ltr1 = load_transfer_ratios(history["wheel_Fz"])
+    fz2 = history["trailer_wheel_Fz"]
+    right2, left2 = fz2[:, 0::2].sum(axis=1), fz2[:, 1::2].sum(axis=1)
+    ltr2 = unit_ltr(right2, left2)
+    fz1 = history["wheel_Fz"]
+    history["ltr_combination"] = unit_ltr(fz1[:, 0] + fz1[:, 1] + right2, fz1[:, 2] + fz1[:, 3] + left2)
+    worse = np.where(np.abs(ltr2) >= np.abs(ltr1), ltr2, ltr1)
+    return ltr1, ltr2, worse
+
+
 HISTORY_UNITS = {name: unit for name, (_, unit, _) in (HISTORY_CHANNELS | TOWER_CHANNELS).items()} | {
     "ltr_f": "1",
     "ltr_r": "1",
@@ -563,6 +647,10 @@ HISTORY_UNITS = {name: unit for name, (_, unit, _) in (HISTORY_CHANNELS | TOWER_
     "lateral_displacement": "m",
     "vehicle_on_deck": "1",
     "deck_vertical_under_vehicle": "m",
+} | {name: unit for name, (_, unit, _) in (ARTICULATED_CHANNELS | TRAILER_WHEEL_CHANNELS
+                                            | TRAILER_TOWER_CHANNELS).items()} | {
+    "trailer_lateral_displacement": "m",
+    "ltr_combination": "1",
 }
 HISTORY_DESCRIPTIONS = {name: desc for name, (_, _, desc) in (HISTORY_CHANNELS | TOWER_CHANNELS).items()} | {
     "ltr_f": "load transfer ratio of the front axle (4.53a)",
@@ -571,4 +659,8 @@ HISTORY_DESCRIPTIONS = {name: desc for name, (_, _, desc) in (HISTORY_CHANNELS |
     "lateral_displacement": "lateral displacement of the cg from its lane",
     "vehicle_on_deck": "true while the cg is over the bridge deck",
     "deck_vertical_under_vehicle": "vertical displacement of the deck surface under the cg",
+} | {name: desc for name, (_, _, desc) in (ARTICULATED_CHANNELS | TRAILER_WHEEL_CHANNELS
+                                            | TRAILER_TOWER_CHANNELS).items()} | {
+    "trailer_lateral_displacement": "lateral displacement of the trailer's cg from its place at the start",
+    "ltr_combination": "an articulated lorry's load transfer ratio over all its wheels (4.54)",
 }

@@ -81,9 +81,12 @@ def test_every_leaf_field_states_its_unit():
 def test_every_field_has_a_default():
     # required keys only inside optional alternatives: a sweep's parameters, an inline
     # coefficient set, a user bridge file's path, the first-order admittance's decay (cw holds
-    # no measured value for a road vehicle: the user's, docs/assumptions.md)
+    # no measured value for a road vehicle: the user's, docs/assumptions.md), an articulated
+    # lorry's parameters (its file's: there is no default combination, part 18)
     required = [p for p, info in iter_fields() if info.is_required() and not p.startswith("sweep.")
-                and not p.startswith(("aerodynamics.vehicle.", "aerodynamics.vehicle_on_deck.", "towers.shielding.ratios."))
+                and not p.startswith(("aerodynamics.vehicle.", "aerodynamics.vehicle_on_deck.", "towers.shielding.ratios.",
+                                      "aerodynamics.trailer.", "aerodynamics.trailer_on_deck.",
+                                      *(f"vehicle.parameters.{unit}" for unit in ("tractor", "trailer", "coupling"))))
                 and p not in ("bridge.model.path", "aerodynamics.admittance.decay")]
     assert not required
 

@@ -114,7 +114,7 @@ parameters:
     roll_damping: 22370.0             # N m s/rad, derived: damping ratio 0.1 on the tractor's roll inertia, 2 x 0.1 x sqrt(3.5503e6 x 3523.1); no source found
     roll_lash: 0.0                    # rad, no source found (docs/research/articulated_parameters_sources.md: MISSING)
 aerodynamics:
-  tractor: tractor_ground             # derived from thesis Table 4.1 (docs/research/articulated_aerodynamics_sources.md)
-  tractor_on_deck: tractor_deck       # derived from thesis Table 6.4
+  vehicle: tractor_ground             # the tractor's sets; derived from thesis Table 4.1 (docs/research/articulated_aerodynamics_sources.md)
+  vehicle_on_deck: tractor_deck       # derived from thesis Table 6.4
   trailer: trailer_ground
   trailer_on_deck: trailer_deck

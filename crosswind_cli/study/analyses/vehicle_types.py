@@ -31,7 +31,7 @@ TOWER, NO_TOWER, GROUND = "passing the tower", "without the tower", "on the open
 
 CRITERION_WORDS = {"overturning": "overturning", "axle_overturning": "axle overturning",
                    "wheel_unloading": "wheel unloading", "course_deviation": "course deviation",
-                   "rotation": "rotation", "lost": "lost before the window"}
+                   "rotation": "rotation", "jackknife": "jack-knife", "lost": "lost before the window"}
 
 
 def study_types(thesis: dict[str, Any], default: str) -> list[tuple[str, str]]:
@@ -72,6 +72,8 @@ def type_case(base: Case, source: str) -> Case:
 
     own = load_vehicle_aerodynamics(source, base.base_dir)
     values: dict[str, Any] = {"vehicle.source": source, "aerodynamics.vehicle": own.get("vehicle_on_deck", "deck")}
+    if "trailer" in own:  # an articulated lorry: its trailer's far-field set too
+        values["aerodynamics.trailer"] = own.get("trailer_on_deck", own["trailer"])
     return base.with_values(values, f"study ({source})", keep_sweep=True)
 
 

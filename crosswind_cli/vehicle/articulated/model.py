@@ -20,8 +20,9 @@ from scipy import optimize
 
 from ...aerodynamics.coefficients import pack_coefficients
 from ...config.articulated import ArticulatedParameters, UnitParameters
-from ...config.models import CoefficientSet
-from ...config.presets import load_coefficient_source
+from ...config.models import CaseConfig, CoefficientSet
+from ...config.presets import ARTICULATED_PRESETS, load_coefficient_source
+from ...config.units import kmh
 from ...constants import GRAVITY
 from ...errors import ConfigError
 from .. import layout as L
@@ -29,8 +30,10 @@ from ..kernel import no_deck
 from . import layout as A
 from .kernel import combination_rhs
 
-ARTICULATED_PRESETS = ("articulated_laden", "articulated_empty")
-"""The packaged articulated lorries (``crosswind_cli/data/articulated/<name>.yaml``)."""
+SET_KEYS = {"tractor": "vehicle", "tractor_on_deck": "vehicle_on_deck", "trailer": "trailer",
+            "trailer_on_deck": "trailer_on_deck"}
+"""The combination's coefficient sets (:func:`pack_combination`'s keys) and the config's keys
+they come from (``aerodynamics.<key>``: ``vehicle`` is the tractor's)."""
 
 
 @functools.lru_cache(maxsize=8)
@@ -46,8 +49,13 @@ def articulated_preset(name: str) -> tuple[ArticulatedParameters, dict[str, Coef
     file's text is read once)."""
     data = _preset_data(name)
     params = ArticulatedParameters(**data["parameters"])
-    sets = {k: CoefficientSet(**load_coefficient_source(v)) for k, v in data["aerodynamics"].items()}
+    sets = {k: CoefficientSet(**load_coefficient_source(data["aerodynamics"][v])) for k, v in SET_KEYS.items()}
     return params, sets
+
+
+def case_sets(aerodynamics) -> dict[str, CoefficientSet]:
+    """The combination's coefficient sets of a case's ``aerodynamics`` (``SET_KEYS``)."""
+    return {k: getattr(aerodynamics, v) for k, v in SET_KEYS.items()}
 
 
 def articulated_summary() -> list[str]:
@@ -55,7 +63,7 @@ def articulated_summary() -> list[str]:
     lines = []
     for name in ARTICULATED_PRESETS:
         ap, _ = articulated_preset(name)
-        sets = _preset_data(name)["aerodynamics"]
+        sets = {k: _preset_data(name)["aerodynamics"][v] for k, v in SET_KEYS.items()}
         mass = sum(u.body_mass + 2.0 * sum(a.wheel_mass for a in u.axles) for u in (ap.tractor, ap.trailer))
         lines.append(f"{name} ({mass:.0f} kg, 2 + {len(ap.trailer.axles)} axles; sets {sets['tractor']} / "
                      f"{sets['tractor_on_deck']}, {sets['trailer']} / {sets['trailer_on_deck']})")
@@ -297,3 +305,66 @@ def static_equilibrium(p: np.ndarray, road_z: np.ndarray, wind_u: np.ndarray, wi
                 return state(sol.x)
     raise ConfigError("vehicle.parameters: the articulated lorry has no static equilibrium on the road at the start "
                       f"({sol.message.strip()}); check the masses, stiffnesses and the tyre radii")
+
+
+def stable_time_step(p: np.ndarray) -> float:
+    """The RK4 stability limit of the time step for a packed combination (cached), as the
+    lorry's (:func:`~crosswind_cli.vehicle.stability.stable_time_step`): the eigenvalues of
+    the kernel's Jacobian at its static equilibrium on a level road in still air, driver off.
+
+    Returns
+    -------
+    float
+        The largest stable time step [s] (the fifth wheel's compliant joint is the stiffest
+        mode: about 4 ms at its 5e7 N/m).
+    """
+    q = np.array(p, dtype=np.float64)
+    for k in (L.P_GUST_SPEED, L.P_FIELD_ON, L.P_WIND_MEAN, L.P_WIND_VERT, L.P_DRIVER_ON, L.P_TOWERS):
+        q[k] = 0.0
+    q[L.P_WIND_ALONG], q[L.P_WIND_ACROSS] = 0.0, 1.0
+    q[L.P_ROAD: L.P_DECK + L.N_DECK_GEOM] = 0.0
+    q[L.P_FIELD: L.P_FIELD + L.N_FIELD_GEOM] = (0.0, 1.0, 0.0, 1.0)
+    q[A.P_STEER_INPUT + A.SI_KIND] = A.STEER_NONE
+    return _limit_of(q.tobytes())
+
+
+@functools.lru_cache(maxsize=256)
+def _limit_of(p_bytes: bytes) -> float:
+    from ..jacobian import central_jacobian
+    from ..model import place_road
+    from ..stability import rk4_step_limit
+
+    p = np.frombuffer(p_bytes, dtype=np.float64).copy()
+    place_road(p, np.array([0.0, 1000.0, 0.0, 1.0]))  # a level road (the lorry's check's)
+    level, field = np.zeros((1, 2)), np.zeros((1, 1))
+    s0 = static_equilibrium(p, level, field, field)
+    deck, rows = no_deck()
+
+    def rhs(s, out):
+        combination_rhs(-1e-9, s, 0.0, p, level, field, field, deck, rows, out)
+        return out
+
+    J = central_jacobian(rhs, s0)
+    return rk4_step_limit(np.linalg.eigvals(J))
+
+
+def check_combination_time_step(case: CaseConfig, p: np.ndarray | None = None, where: str = "") -> float:
+    """The combination's RK4 stability limit (:func:`stable_time_step`),
+    checked against ``simulation.time_step`` as the lorry's
+    (:func:`~crosswind_cli.vehicle.simulate.check_time_step`)."""
+    if p is None:
+        from ...wind.inputs import build_wind_input
+        from ..model import pack_run
+
+        wind = build_wind_input(case.wind, None, case.mean_wind_speed)
+        shared = np.zeros(L.N_PARAM)
+        pack_run(shared, case, wind, case.vehicle.parameters.tractor.head)
+        p = pack_combination(case.vehicle.parameters, case_sets(case.aerodynamics), shared)
+    limit = stable_time_step(p)
+    dt = case.simulation.time_step
+    if dt > limit:
+        prefix = f"{where}: " if where else ""
+        raise ConfigError(
+            f"{prefix}simulation.time_step: {dt:g} s is beyond the RK4 stability limit {limit:.4g} s of this "
+            f"articulated lorry (its stiffest mode, at {kmh(case.vehicle.speed):.4g} km/h); use at most {limit:.4g} s")
+    return limit

@@ -9,13 +9,13 @@ The case's road, wind, towers, driver and simulation settings are the rigid lorr
 
 from __future__ import annotations
 
-import math
 from dataclasses import dataclass
 
 import numpy as np
 
 from ...assessment.safety import load_transfer_ratios
 from ...config.models import CaseConfig
+from ...constants import JACKKNIFE_ANGLE
 from ...errors import ConfigError
 from ...wind.inputs import build_wind_input
 from .. import layout as L
@@ -24,7 +24,13 @@ from ..simulate import road_for, tower_window_mask, vehicle_wind_field, wind_fie
 from . import layout as A
 from .driver import place_combination_driver
 from .kernel import integrate_combination
-from .model import articulated_preset, pack_combination, static_equilibrium
+from .model import (
+    articulated_preset,
+    case_sets,
+    check_combination_time_step,
+    pack_combination,
+    static_equilibrium,
+)
 
 
 @dataclass(frozen=True)
@@ -52,14 +58,13 @@ class CombinationRun:
     jackknife: bool
 
 
-JACKKNIFE_ANGLE = math.radians(30.0)
-"""|Articulation angle| beyond which a run in a crosswind counts as jack-knifing [rad]: in lane
-keeping at speed the angle stays under a degree or two; 30 deg is far past anything a driver
-recovers from at speed (docs/articulated.md, "Criteria")."""
 
 
-def prepare_combination(case: CaseConfig, name: str, seed: int, road_seed: int | None = None):
-    """The kernel's arrays for a case with the packaged combination ``name``.
+
+def prepare_combination(case: CaseConfig, seed: int, road_seed: int | None = None, name: str | None = None):
+    """The kernel's arrays for a case with an articulated lorry: the case's own
+    (``vehicle.parameters``, ``aerodynamics.vehicle`` the tractor's sets and
+    ``aerodynamics.trailer``), or the packaged combination ``name`` in its place.
 
     Returns
     -------
@@ -69,17 +74,30 @@ def prepare_combination(case: CaseConfig, name: str, seed: int, road_seed: int |
     s0 : ndarray
         The static equilibrium at the start (``simulation.start: rest``; the combination's
         steady course in the wind is not solved yet).
+
+    Raises
+    ------
+    ConfigError
+        If the start is not from rest, the time step is beyond the combination's RK4 stability
+        limit, or the combination has no static equilibrium.
     """
     if case.simulation.start != "rest":
         raise ConfigError("simulation.start: the articulated lorry starts from rest (its steady course in the wind "
                           "is not solved yet); give simulation.start: rest")
-    ap, sets = articulated_preset(name)
+    if name is not None:
+        ap, sets = articulated_preset(name)
+    else:
+        ap, sets = case.vehicle.parameters, case_sets(case.aerodynamics)
     wind = build_wind_input(case.wind, vehicle_wind_field(case, wind_field_for(case, seed)), case.mean_wind_speed)
     shared = np.zeros(L.N_PARAM)
     pack_run(shared, case, wind, ap.tractor.head)
     road_z, road_geom = road_arrays(road_for(case, seed if road_seed is None else road_seed))
     place_road(shared, road_geom)
     p = pack_combination(ap, sets, shared)
+    if case.simulation.rollover_angle is not None:
+        for u in (A.TRACTOR, A.TRAILER):
+            p[A.P_UNIT + u * A.N_UNIT + A.U_ROLL_LIMIT] = case.simulation.rollover_angle
+    check_combination_time_step(case, p)
     s0 = static_equilibrium(p, road_z, wind.field_u, wind.field_w)
     if case.driver.enabled and case.driver.model == "preview":
         place_combination_driver(p, s0, case.driver, case.simulation.time_step)
@@ -116,22 +134,39 @@ def assess_combination(case: CaseConfig, out: np.ndarray, end: int, limit: float
                           jackknife=bool(end == A.END_JACKKNIFED or np.max(gamma[sel]) > limit))
 
 
-def simulate_combination(case: CaseConfig, name: str, seed: int | None = None) -> CombinationRun:
-    """Run the packaged combination ``name`` through the case (its road, wind, towers, driver
-    and time settings) and assess it per unit.
+def simulate_combination(case: CaseConfig, name: str | None = None, seed: int | None = None) -> CombinationRun:
+    """Run the case's articulated lorry (or the packaged combination ``name`` in its place)
+    through the case (its road, wind, towers, driver and time settings) and assess it per unit.
 
     Parameters
     ----------
     case : CaseConfig
         The case (``simulation.start: rest``).
-    name : str
-        ``articulated_laden`` or ``articulated_empty``.
+    name : str, optional
+        ``articulated_laden`` or ``articulated_empty`` in place of the case's vehicle.
     seed : int, optional
         The run's seed (``case.seed`` by default).
     """
     seed = case.seed if seed is None else seed
-    p, road_z, wind, s0 = prepare_combination(case, name, seed)
+    p, road_z, wind, s0 = prepare_combination(case, seed, name=name)
     dt = case.simulation.time_step
     n = int(round(case.end_time() / dt))
     out, _, end = integrate_combination(s0, p, road_z, wind.field_u, wind.field_w, n, dt)
     return assess_combination(case, out, end)
+
+
+def simulate_articulated(case: CaseConfig, seed: int, road_seed: int | None = None):
+    """A run of the case's articulated lorry on the ground (or past its towers) as every
+    vehicle's run: a :class:`~crosswind_cli.vehicle.simulate.VehicleRun` whose histories hold
+    the tractor's channels under the lorry's names and the trailer's and the coupling's
+    (``ARTICULATED_CHANNELS``), whose metrics are the thesis's criteria per unit and the
+    combination's (:func:`~crosswind_cli.vehicle.simulate.assess_run`) and whose comfort is
+    the driver's seat in the tractor."""
+    from ..simulate import vehicle_run
+
+    p, road_z, wind, s0 = prepare_combination(case, seed, road_seed=road_seed)
+    dt = case.simulation.time_step
+    n = int(round(case.end_time() / dt))
+    out, _, end = integrate_combination(s0, p, road_z, wind.field_u, wind.field_w, n, dt)
+    n_sets = 2 * (int(p[A.P_N_AXLES]) - A.TRACTOR_AXLES)
+    return vehicle_run(case, seed, out, s0, end, combination=(n_sets, s0[A.N_BODY + A.B_Y]))
