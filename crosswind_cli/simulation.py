@@ -149,6 +149,10 @@ def simulate(case: CaseConfig, seed: int | None = None, base_dir=None, road_seed
     if case.bridge is not None:
         from .coupling.crossing import simulate_crossing
 
+        if case.vehicle.articulated:
+            from .coupling.combination_crossing import (
+                simulate_combination_crossing as simulate_crossing,
+            )
         run = simulate_crossing(case, seed, base_dir, vehicle_acts_on_deck=vehicle_acts_on_deck, road_seed=road_seed)
         return RunResult(kind="crossing", seed=seed, vehicle=run.vehicle, bridge=run.bridge, iterations=run.iterations)
     if case.vehicle.articulated:

@@ -16,8 +16,10 @@ anemometer:
 fleet:                       # shares: an example mix (docs/assumptions.md "The example site")
   - {vehicle: car, share: 0.70, legal_speed: 110 km/h, advisory_speeds: [60 km/h]}
   - {vehicle: van, share: 0.12, legal_speed: 100 km/h, advisory_speeds: [60 km/h]}
-  - {vehicle: two_axle_lorry, share: 0.08, legal_speed: 80 km/h, advisory_speeds: [60 km/h, 40 km/h]}
-  - {vehicle: empty_box_lorry, share: 0.04, legal_speed: 80 km/h, advisory_speeds: [60 km/h, 40 km/h]}
+  - {vehicle: two_axle_lorry, share: 0.04, legal_speed: 80 km/h, advisory_speeds: [60 km/h, 40 km/h]}
+  - {vehicle: empty_box_lorry, share: 0.02, legal_speed: 80 km/h, advisory_speeds: [60 km/h, 40 km/h]}
+  - {vehicle: articulated_laden, share: 0.04, legal_speed: 80 km/h, advisory_speeds: [60 km/h, 40 km/h]}
+  - {vehicle: articulated_empty, share: 0.02, legal_speed: 80 km/h, advisory_speeds: [60 km/h, 40 km/h]}
   - {vehicle: coach, share: 0.06, legal_speed: 100 km/h, advisory_speeds: [60 km/h, 40 km/h]}
 sectors: 8
 wind_speeds: [8, 11, 14, 17, 20, 23, 26]   # m/s: the anemometer's 10-min means the fragilities are run at

@@ -81,8 +81,9 @@ C_UY, C_UZ, C_RX, C_RY = 0, 1, 2, 3
 N_COMP = 4
 # the tyre-load slots: the iteration's guess and its new iterate
 GUESS, NEW = 0, 1
-MAX_LOAD_NODES = 16
-"""Loaded deck nodes per slot (a point load loads the two nodes of its element)."""
+MAX_LOAD_NODES = 24
+"""Loaded deck nodes per slot (a point load loads the two nodes of its element): twelve loads,
+the articulated lorry's ten wheel sets with room for a fourth trailer axle's."""
 # BridgeStepState.ints
 I_CELL, I_WIN_LO, I_WIN_HI, I_RSTAR, I_NCOLS, I_INF_LO, I_INF_HI, I_SCRATCH = 0, 1, 2, 3, 4, 5, 6, 7
 # BridgeStepState.counts

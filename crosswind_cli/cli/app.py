@@ -691,8 +691,9 @@ def vehicles(as_json: Annotated[bool, typer.Option("--json", help="Machine-reada
                              width=100, break_on_hyphens=False))
     from ..vehicle.articulated.model import articulated_summary
 
-    typer.echo("\n" + textwrap.fill("articulated lorries (docs/articulated.md; their model and verification, not yet "
-                                    "a config's vehicle.source): " + "; ".join(articulated_summary()), width=100,
+    typer.echo("\n" + textwrap.fill("articulated lorries (docs/articulated.md; `vehicle: {source: NAME}` as any "
+                                    "vehicle, the trailer's sets in aerodynamics.trailer / trailer_on_deck; not yet in "
+                                    "traffic): " + "; ".join(articulated_summary()), width=100,
                                     break_on_hyphens=False))
 
 

@@ -797,6 +797,9 @@ def check_vehicle_type(ref: str, base_dir=None) -> None:
                     line += f" (got {err['input']!r})"
                 problems.append(line)
             raise ValueError(f"vehicle type {ref!r}: " + "; ".join(problems)) from None
+    if VehicleConfig.model_validate({"source": ref}, context=ctx).articulated:
+        raise ValueError(f"vehicle type {ref!r}: an articulated lorry is not in traffic yet (it runs alone on the "
+                         "ground, past towers and crossing the bridge: vehicle.source); give a rigid type")
 
 
 # --------------------------------------------------------------------------------------
@@ -1308,12 +1311,6 @@ class CaseConfig(StrictModel):
                              "semi-trailer's coefficient set (its file names none)")
         if aero.trailer_on_deck is None:
             aero.trailer_on_deck = aero.trailer
-        if self.simulation.start != "rest":
-            raise ValueError("simulation.start: the articulated lorry starts from rest (its steady course in the wind "
-                             "is not solved yet); give simulation.start: rest")
-        if self.bridge is not None:
-            raise ValueError("vehicle.source: the articulated lorry runs on the ground and past towers; crossing a "
-                             "bridge is not built yet (docs/articulated.md, 'Limitations')")
         if self.aerodynamics.admittance is not None:
             raise ValueError("aerodynamics.admittance: the articulated lorry takes its loads quasi-steadily on the "
                              "wind at each unit (the thesis's, 4.3.3); give admittance: null")

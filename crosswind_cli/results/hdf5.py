@@ -135,7 +135,9 @@ def write_dataset(group: h5py.Group, name: str, data: Any, units: str, descripti
     name : str
         Dataset name.
     data : array_like
-        Values; text (str or object arrays) is stored as variable-length UTF-8 strings.
+        Values; text (str or object arrays) is stored as variable-length UTF-8 strings, a null
+        (None) among them as '' (a fragility group that sets a key null, e.g. a rigid class's
+        ``aerodynamics.trailer`` beside an articulated lorry's set).
     units : str
         Unit, e.g. 'm/s' ('1' for dimensionless).
     description : str
@@ -147,6 +149,8 @@ def write_dataset(group: h5py.Group, name: str, data: Any, units: str, descripti
         The dataset.
     """
     arr = np.asarray(data)
+    if arr.dtype == object:
+        arr = np.array(["" if v is None else v for v in arr.ravel()], dtype=object).reshape(arr.shape)
     if arr.dtype.kind in "US" or arr.dtype == object:
         arr = np.asarray(arr, dtype=h5py.string_dtype())
     stored = dataset_name(name)

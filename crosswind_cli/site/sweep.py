@@ -98,15 +98,23 @@ def _aerodynamics_keys(site: SiteConfig, case: Case, sources: list[str], where: 
                                   "own set, which each class then replaces by its own")
             out[key] = [given] * len(sources)
             continue
-        sets = []
+        sets, trailers = [], []
         for src in sources:
             theirs = load_vehicle_aerodynamics(src, None)
             if role not in theirs or not isinstance(theirs[role], str):
                 raise ConfigError(f"{where}: fleet: vehicle {src!r} has no coefficient set of its own for "
                                   f"aerodynamics.{role} (the case's {key} is its vehicle's {role} set)")
             sets.append(theirs[role])
+            # an articulated class's trailer takes its own set in the same role
+            trailers.append(theirs.get(TRAILER_ROLE[role]) if "trailer" in theirs else None)
         out[key] = sets
+        if any(t is not None for t in trailers):
+            out[TRAILER_ROLE[key]] = trailers
     return out
+
+
+TRAILER_ROLE = {"vehicle": "trailer", "vehicle_on_deck": "trailer_on_deck"}
+"""The trailer's coefficient set in each of the vehicle's roles (an articulated lorry's)."""
 
 
 def in_model_range(config: Any, speeds: list[float], winds: list[float]) -> np.ndarray:
@@ -207,7 +215,7 @@ def site_case(site: SiteConfig, case: Case, site_path: Path | str) -> tuple[Case
             if name in names or name in row:
                 name = f"{name}_c{c + 1}"
             settings: dict[str, Any] = {"vehicle.source": src}
-            for key, sets in aero.items():
+            for key, sets in aero.items():  # (a rigid class's trailer set null: every group sets the same keys)
                 settings[f"aerodynamics.{key}"] = sets[c]
             settings["wind.bearing"] = centre
             groups.append({"name": name, "set": settings,

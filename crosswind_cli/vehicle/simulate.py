@@ -280,6 +280,8 @@ def vehicle_admittance(case: CaseConfig):
     wind [m/s] and direction); None for the thesis's quasi-steady loads at one point."""
     from ..aerodynamics.admittance import path_admittance
 
+    if case.aerodynamics.admittance is None:
+        return None
     return path_admittance(case.aerodynamics.admittance, case.vehicle.parameters.reference_length,
                            case.vehicle.speed, case.mean_wind_speed, case.wind.road_angle)
 

@@ -1,9 +1,11 @@
 """The articulated lorry through ``Case`` (part 18): ``vehicle.source: articulated_laden`` and
-its per-unit criteria in every run's metrics; what a case with it must not ask for."""
+its per-unit criteria in every run's metrics, its steady course in the wind; what a case with it
+must not ask for."""
 
 from __future__ import annotations
 
 import math
+from pathlib import Path
 
 import numpy as np
 import pytest
@@ -44,7 +46,6 @@ def test_resolved_config_round_trips_and_rigid_configs_keep_their_hash():
 
 
 @pytest.mark.parametrize(("extra", "key"), [
-    ({"simulation": {"start": "steady_course", "duration": 7.0}}, "simulation.start"),
     ({"aerodynamics": {"trailer": "trailer_ground"}, "vehicle": {"source": "two_axle_lorry"}}, "aerodynamics.trailer"),
     ({"vehicle": {"source": "articulated_laden", "parameters": {"trailer": {"bogus": 1}}}},
      "vehicle.parameters.trailer.bogus"),
@@ -100,3 +101,31 @@ def test_jackknife_is_a_criterion_a_sweep_can_search():
                                                                                       "step": 10}, "resolution": 1.0},
                                      "criteria": ["overturning", "jackknife"]}})
     assert case.config.sweep.criteria == ["overturning", "jackknife"]
+
+
+@pytest.mark.parametrize("source", ["articulated_laden", "articulated_empty"])
+def test_steady_course_holds_in_the_mean_wind(source):
+    """``simulation.start: steady_course``: both units crab into a 15 m/s crosswind at constant
+    yaw and articulation, and the run on a smooth road stays on it (the preview driver's trim
+    the course's steer) to rounding for 10 s; from rest the same wind moves them."""
+    data = {"vehicle": {"source": source, "speed": "80 km/h"}, "driver": {"model": "preview"},
+            "road": {"kind": "smooth"}, "wind": {"mean_speed": 15.0, "gust": None},
+            "simulation": {"time_step": 0.002, "duration": 10.0, "start": "steady_course"},
+            "assessment": {"window": [0.0, 10.0]}}
+    run = Case.from_dict(data).simulate()
+    h = run.history
+    assert run.status == "ok"
+    assert abs(h["yaw"][0]) > 1e-3 and abs(h["articulation"][0]) > 1e-4  # crabbing, articulated
+    assert run.metrics.max_lateral < 1e-6 and run.metrics.max_lateral_trailer < 1e-6
+    assert np.ptp(h["articulation"]) < 1e-8 and np.ptp(h["steer"]) < 1e-8
+    data["simulation"]["start"] = "rest"
+    moved = Case.from_dict(data).simulate().metrics
+    assert moved.max_lateral > 100 * max(run.metrics.max_lateral, 1e-9)
+
+
+def test_traffic_refuses_an_articulated_type():
+    path = Path(__file__).resolve().parents[2] / "configs" / "bridge_traffic.yaml"
+    data = yaml.safe_load(path.read_text())
+    data["traffic"]["stream"]["lanes"][0]["mix"] = {"articulated_empty": 1.0}
+    with pytest.raises(ConfigError, match="articulated lorry is not in traffic yet"):
+        Case.from_dict(data, base_dir=path.parent)

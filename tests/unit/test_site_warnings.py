@@ -161,3 +161,21 @@ def test_a_record_climate_counts_the_hours_the_weibull_it_was_drawn_from_gives(t
     assert tr.meta["climate"] == "record"
     for col in range(3):
         assert tr.hours_at_least[0, col] == pytest.approx(tw.hours_at_least[0, col], rel=0.12), col
+
+
+def test_an_articulated_class_takes_its_trailers_set_in_the_cases_role(tmp_path):
+    """The case names its vehicle's on-deck set (``aerodynamics: {vehicle: deck}``): every class
+    takes its own on-deck set there, and an articulated class its trailer's on-deck set too; a
+    rigid class's trailer is null (every group sets the same keys)."""
+    fleet = [{"vehicle": "two_axle_lorry", "share": 0.5, "legal_speed": "80 km/h", "advisory_speeds": ["60 km/h"]},
+             {"vehicle": "articulated_empty", "share": 0.5, "legal_speed": "80 km/h",
+              "advisory_speeds": ["60 km/h"]}]
+    study = _study(tmp_path, fleet=fleet)
+    sets = {g["name"]: g["set"] for g in study.sweep.raw["sweep"]["groups"]}
+    lorry = next(v for k, v in sets.items() if k.startswith("two_axle_lorry"))
+    combo = next(v for k, v in sets.items() if k.startswith("articulated_empty"))
+    assert list(lorry) == list(combo)
+    assert lorry["aerodynamics.vehicle"] == "deck" and lorry["aerodynamics.trailer"] is None
+    assert combo["aerodynamics.vehicle"] == "tractor_deck" and combo["aerodynamics.trailer"] == "trailer_deck"
+    cfg = study.sweep.with_values(combo).config
+    assert cfg.vehicle.articulated and cfg.aerodynamics.trailer.name == "trailer_deck"

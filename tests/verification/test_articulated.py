@@ -290,3 +290,58 @@ def test_the_drivers_steering_response_is_the_combinations(name):
     ref = LinearCombination.of(ap).steady_turn(u, 1.0)["lateral_acceleration"]
     assert abs(h) == pytest.approx(ref, rel=0.08)
     assert math.atan2(h.imag, h.real) < 0.0
+
+
+def combination_on_beam(tmp_path, source="articulated_laden", **crossing):
+    """A case of the combination creeping (2 m/s, driver off, still air, smooth road) over a
+    40 m simply supported beam (f1 = 3.2 Hz)."""
+    from crosswind_cli.coupling.verification import Beam, simply_supported_beam_file
+
+    path = simply_supported_beam_file(tmp_path, beam=Beam(40.0, 2.06e11, 0.5, 1.0e4), n_elements=20,
+                                      name="beam40.yaml")
+    return CaseConfig.model_validate({
+        "vehicle": {"source": source, "speed": 2.0}, "driver": {"enabled": False},
+        "wind": {"mean_speed": 0.0, "gust": None}, "road": {"kind": "smooth"}, "assessment": {"window": "all"},
+        "simulation": {"distance": 45.0, "time_step": 0.002},
+        "bridge": {"model": {"kind": "fe_file", "path": str(path)}, "n_modes": 30, "time_step": 0.002,
+                   "crossing": {"approach_length": 15.0, "lane_offset": 0.0, **crossing}},
+    })
+
+
+def test_creeping_combination_deflects_the_beam_as_its_static_wheel_loads(tmp_path):
+    """Crossing the bridge, every wheel set of both units loads the modes: at 2 m/s over a 40 m
+    simply supported beam the midspan deflection equals the static beam formula for the ten
+    wheel sets' recorded loads at their recorded places within 1.5 % (the rigid lorry's test
+    in test_vehicle_bridge_interaction.py, for the combination), and the deck carries the
+    combination's whole weight once all its wheels are on it."""
+    from crosswind_cli.coupling.combination_crossing import combination_span
+    from crosswind_cli.simulation import simulate
+
+    case = combination_on_beam(tmp_path)
+    r = simulate(case)
+    h = r.history
+    span, EI, x0 = 40.0, 2.06e11 * 0.5, 15.0
+    centre = combination_span(case.vehicle.parameters)[0]
+    k = int(np.argmin(np.abs(h["body_X"] + centre - x0 - 0.5 * span)))
+    fz = np.concatenate([h["wheel_Fz"][k], h["trailer_wheel_Fz"][k]])
+    xw = np.concatenate([r.out[k, L.O_XW: L.O_XW + 4], r.out[k, A.OA_XW2: A.OA_XW2 + 6]]) - x0
+    assert np.all((xw > 0.0) & (xw < span))  # every wheel on the beam
+    x = 0.5 * span
+    ref = 0.0
+    for P, a in zip(fz, xw, strict=True):
+        b = span - max(a, span - a)
+        ref -= P * b * x * (span**2 - b**2 - x**2) / (6 * span * EI)
+    assert r.bridge.midspan_vertical[k] == pytest.approx(ref, rel=0.015)
+    ap = case.vehicle.parameters
+    mass = sum(u.body_mass + 2 * sum(a.wheel_mass for a in u.axles) for u in (ap.tractor, ap.trailer))
+    deck_fz = np.concatenate([r.out[k, L.O_DECK_FZ: L.O_DECK_FZ + 4], r.out[k, A.OA_DECK_FZ2: A.OA_DECK_FZ2 + 6]])
+    assert -deck_fz.sum() == pytest.approx(mass * GRAVITY, rel=0.005)
+    assert abs(r.bridge.midspan_vertical[0]) < 1e-12  # nothing on the beam yet
+
+
+def test_crossing_refuses_the_dense_step(tmp_path):
+    from crosswind_cli.errors import ConfigError
+    from crosswind_cli.simulation import simulate
+
+    with pytest.raises(ConfigError, match="bridge.crossing.bridge_step"):
+        simulate(combination_on_beam(tmp_path, bridge_step="dense"))

@@ -95,6 +95,19 @@ def combination_static_ltr(ap, sets: dict, wind: float, speed: float, rho: float
     return alone, whole
 
 
+def case_static_wind(cfg, speed: float, rho: float, ltr: float = 1.0, which: int = 1) -> float:
+    """The static rollover wind speed [m/s] by hand of a case's vehicle at ``speed`` [m/s], on the
+    case's own sets (``aerodynamics.vehicle``, and ``trailer`` for an articulated lorry): a rigid
+    vehicle's :func:`~crosswind_cli.study.analyses.vehicle_types.static_wind`; an articulated
+    lorry's :func:`combination_static_ltr` (``which`` 0: the trailer alone, 1: the whole
+    combination, one rigid body as the rigid vehicle's estimate) reaching ``ltr``."""
+    vehicle, aero = cfg.vehicle, cfg.aerodynamics
+    if not vehicle.articulated:
+        return static_wind(vehicle.parameters, aero.vehicle, speed, rho, ltr=ltr)
+    sets = {"tractor": aero.vehicle, "trailer": aero.trailer}
+    return lowest_wind(lambda w: combination_static_ltr(vehicle.parameters, sets, w, speed, rho)[which], ltr)
+
+
 def _hand_winds(case: Case, ground_case: Case, speeds: list[float], rho: float, ltr: float) -> dict[str, list[float]]:
     """Per vehicle speed the static rollover wind speeds [m/s] by hand (LTR 1 and the threshold):
     a rigid type's (:func:`~crosswind_cli.study.analyses.vehicle_types.static_wind`) as both; a

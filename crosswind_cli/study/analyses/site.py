@@ -35,8 +35,8 @@ from scipy.stats import norm
 from ...case import Case
 from ...config.units import kmh
 from ..report import Finding, StudyResult, fmt, markdown_table
+from .articulated import case_static_wind
 from .registry import analysis
-from .vehicle_types import static_wind
 
 KNOT = 0.514444
 """One knot [m/s]."""
@@ -168,11 +168,11 @@ def site_warnings_study(base: Case, thesis: dict, jobs: int | None) -> StudyResu
     for c, vehicle in enumerate(layout["classes"]):
         speeds = [v for v in cautious.speeds[c] if np.isfinite(v)]
         group_case = study.sweep.with_values(frag["groups"][c * m]["set"]).config
-        params, coef = group_case.vehicle.parameters, group_case.aerodynamics.vehicle
         factor = float(rules["calculator"]["moment_factor"])
-        w_legal = static_wind(params, coef, speeds[0], rho, ltr=1.0 / factor)
-        w_slow = static_wind(params, coef, speeds[-1], rho, ltr=1.0 / factor)
-        w_static = static_wind(params, coef, speeds[0], rho)
+        # (an articulated lorry's: the whole combination as one rigid body, as the calculator's)
+        w_legal = case_static_wind(group_case, speeds[0], rho, ltr=1.0 / factor)
+        w_slow = case_static_wind(group_case, speeds[-1], rho, ltr=1.0 / factor)
+        w_static = case_static_wind(group_case, speeds[0], rho)
         entry: dict[str, Any] = {}
         hours_row = [vehicle]
         thr_row = [vehicle]

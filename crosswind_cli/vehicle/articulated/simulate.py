@@ -16,7 +16,6 @@ import numpy as np
 from ...assessment.safety import load_transfer_ratios
 from ...config.models import CaseConfig
 from ...constants import JACKKNIFE_ANGLE
-from ...errors import ConfigError
 from ...wind.inputs import build_wind_input
 from .. import layout as L
 from ..model import pack_run, place_road, road_arrays
@@ -28,9 +27,11 @@ from .model import (
     articulated_preset,
     case_sets,
     check_combination_time_step,
+    nominal_state,
     pack_combination,
     static_equilibrium,
 )
+from .steady_course import steady_course_from_rest
 
 
 @dataclass(frozen=True)
@@ -58,13 +59,12 @@ class CombinationRun:
     jackknife: bool
 
 
-
-
-
-def prepare_combination(case: CaseConfig, seed: int, road_seed: int | None = None, name: str | None = None):
+def prepare_combination(case: CaseConfig, seed: int, road_seed: int | None = None, name: str | None = None,
+                        min_length: float = 0.0):
     """The kernel's arrays for a case with an articulated lorry: the case's own
     (``vehicle.parameters``, ``aerodynamics.vehicle`` the tractor's sets and
-    ``aerodynamics.trailer``), or the packaged combination ``name`` in its place.
+    ``aerodynamics.trailer``), or the packaged combination ``name`` in its place; the wind
+    field covering at least ``min_length`` [m] of road (a crossing's approach and deck).
 
     Returns
     -------
@@ -72,23 +72,25 @@ def prepare_combination(case: CaseConfig, seed: int, road_seed: int | None = Non
     road_z : ndarray
     wind : WindInput
     s0 : ndarray
-        The static equilibrium at the start (``simulation.start: rest``; the combination's
-        steady course in the wind is not solved yet).
+        The state at the start: the static equilibrium in still air (``simulation.start: rest``),
+        or the steady straight course in the mean wind (``steady_course``,
+        :func:`~crosswind_cli.vehicle.articulated.steady_course.steady_course_from_rest`; the
+        static equilibrium where it has none, the wind then on from t = 0, as the rigid lorry's).
 
     Raises
     ------
     ConfigError
-        If the start is not from rest, the time step is beyond the combination's RK4 stability
+        If the time step is beyond the combination's RK4 stability
         limit, or the combination has no static equilibrium.
     """
-    if case.simulation.start != "rest":
-        raise ConfigError("simulation.start: the articulated lorry starts from rest (its steady course in the wind "
-                          "is not solved yet); give simulation.start: rest")
     if name is not None:
         ap, sets = articulated_preset(name)
     else:
         ap, sets = case.vehicle.parameters, case_sets(case.aerodynamics)
-    wind = build_wind_input(case.wind, vehicle_wind_field(case, wind_field_for(case, seed)), case.mean_wind_speed)
+    if case.bridge is not None and case.bridge.crossing.vehicle_coefficients == "ground":
+        sets = {**sets, "tractor_on_deck": sets["tractor"], "trailer_on_deck": sets["trailer"]}  # (6.25)
+    wind = build_wind_input(case.wind, vehicle_wind_field(case, wind_field_for(case, seed, min_length)),
+                            case.mean_wind_speed)
     shared = np.zeros(L.N_PARAM)
     pack_run(shared, case, wind, ap.tractor.head)
     road_z, road_geom = road_arrays(road_for(case, seed if road_seed is None else road_seed))
@@ -101,6 +103,13 @@ def prepare_combination(case: CaseConfig, seed: int, road_seed: int | None = Non
     s0 = static_equilibrium(p, road_z, wind.field_u, wind.field_w)
     if case.driver.enabled and case.driver.model == "preview":
         place_combination_driver(p, s0, case.driver, case.simulation.time_step)
+    p[L.P_STEER_START] = 0.0
+    if case.simulation.start == "steady_course" and p[L.P_WIND_MEAN] != 0.0:
+        course = steady_course_from_rest(p, nominal_state(p))  # (on a level road: the same for every road)
+        if course is not None:
+            s0, steer = course
+            if case.driver.enabled and case.driver.model == "preview":
+                p[L.P_STEER_START] = steer
     return p, road_z, wind, s0
 
 
