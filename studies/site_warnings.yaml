@@ -1,11 +1,12 @@
 title: "A site's wind-warning table beside four operating rules, and the hours a year each costs"
 thesis_section: "9.2 (point 4: reliability from many wind samples), 8.6.3 (the practical method), 4.3"
 analysis: site_warnings
-quick: false   # the site's sweep is 14 560 points (about 4 minutes on 2 cores): `make studies-all`
+quick: false   # the site's sweep is 20 384 points (about 6 minutes on 2 cores): `make studies-all`
 purpose: |
   What a road operator acts on, from the vehicles' dynamics on the site: `cw warnings
-  configs/sites/thesis_bridge.yaml` runs five classes (car, van, the thesis lorry laden and
-  empty, a coach; each with its own coefficient sets, tyres and preview driver) past a tower of
+  configs/sites/thesis_bridge.yaml` runs seven classes (car, van, the thesis lorry laden and
+  empty, the articulated lorry laden and empty, a coach; each with its own coefficient sets,
+  tyres and preview driver) past a tower of
   the thesis's bridge by the practical method of 8.6.3, at the deck's 50 m, in winds from 8
   sectors, 7 anemometer means and 20 turbulent realisations each, at each class's legal and
   advisory speeds (the site file). The accident (overturning, a course deviation in the tower's
@@ -39,8 +40,8 @@ thesis:
   rules_at: deck
   # the classes each rule's words name ("high-sided" / "high-profile"; "wind-sensitive": vans,
   # empty lorries, buses in the Danish rule)
-  high_sided: [van, two_axle_lorry, empty_box_lorry, coach]
-  wind_sensitive: [van, empty_box_lorry, coach]
+  high_sided: [van, two_axle_lorry, empty_box_lorry, articulated_laden, articulated_empty, coach]
+  wind_sensitive: [van, empty_box_lorry, articulated_empty, coach]
   rules:
     uk_gust:
       # as the issue quotes it for one UK suspension bridge: gusts above 30 kn six times in ten
@@ -126,15 +127,33 @@ discussion: |
   and cw's dynamic closures lie at 0.4-0.75 of the static rollover winds (the hand-estimate
   table): at its closure winds every class of cw has an accident in nearly every crossing.
 
+  The articulated lorries (part 18, docs/articulated.md; studies/articulated_lorry.md). The
+  laden combination (40.6 t) is the least restricted class: cw slows it from 9.7 m/s and closes
+  it from 15.0 m/s (cautious; 25.2 fitted), 29 h a year, where the UK rule closes it with every
+  high-sided vehicle from 11.9 m/s (449 h): there cw's fitted fragility gives it 7e-5 accidents
+  per crossing at 80 km/h, and 0.0017 at the Mackinac closure (15.7 m/s). The empty one (13.6
+  t) is the most restricted: cw closes it from 7.7 m/s (cautious; 9.1 fitted), 1526 h a year,
+  before the empty box lorry (9.3 m/s, 1031 h); at the UK and Danish closures (11.8-11.9 m/s)
+  cw's empty combination has an accident in 57 % and 53 % of crossings at 80 km/h (41 % and 38 %
+  at 60): its trailer is blown over (LTR past 0.9) or off its lane, and for it those rules are
+  late. One class "high-sided vehicles" spans 30 m/s of first-accident wind between the two
+  load states of the same combination (studies/articulated_lorry.md): a rule that knew the
+  load (the Danish rule's "empty lorries") would close the empty combination at 11.8 m/s and
+  keep the laden one to 19.6. The calculator takes each combination as one rigid body (its
+  whole weight against both units' rolling moments; the trailer alone would be far stricter)
+  and is the least strict again. The combinations' coefficient sets are derived from the
+  thesis's lorry tables by area, and the tower's shielding ratios are the thesis lorry's.
+
   The readings. With 20 realisations per point the cautious reading (the upper 95 % bound of
-  the probability reaching 1e-3) sits 1.1-3.4 m/s below the fitted curve's thresholds and
-  multiplies the closed hours by 2 to 7 (the laden lorry's 23 -> 157 h a year): the
-  realisations buy hours.
-  The accidents a year of unrestricted traffic (10^3-10^5) are what the model says every class
+  the probability reaching 1e-3) sits 1.1-3.4 m/s below the fitted curve's thresholds (10 m/s
+  for the laden combination, whose curve is fitted to few accidents within the tested winds)
+  and multiplies the closed hours by 1.7 to 7 (the laden lorry's 23 -> 157 h a year; the laden
+  combination's 0 -> 29 h): the realisations buy hours.
+  The accidents a year of unrestricted traffic (10^3-10^5; 4 for the laden combination) are what the model says every class
   at its legal speed in every wind would meet: the hours above each closure (up to 4 % of the
   year) times the crossings then, each with an accident probability near 1. They are the
   model's statement, not a forecast (traffic slows and stops by itself), and show why the
-  accidents a year with the table in force (0.01-0.08) are the number to read. Winds along the
+  accidents a year with the table in force (0.006-0.08) are the number to read. Winds along the
   road above 8-23 m/s (by the speed) lie outside the coefficient tables' 0-90 deg of yaw for
   the backward lanes' tail wind: the table says so and counts those hours as not
-  assessed (117-445 h a year), never as safe.
+  assessed (117-805 h a year), never as safe.

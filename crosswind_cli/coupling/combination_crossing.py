@@ -21,7 +21,7 @@ from ..vehicle.articulated import layout as A
 from ..vehicle.articulated.simulate import prepare_combination
 from ..vehicle.simulate import vehicle_run
 from .combination_kernel import integrate_combination_crossing
-from .crossing import CouplingError, CrossingRun, _bridge_step, _check, bridge_arrays, lane_y
+from .crossing import CouplingError, CrossingRun, _bridge_step, _check, bridge_arrays, deck_geometry
 
 MARGIN = 5.0
 """Deck beyond the outermost wheels that the window keeps [m] (the rigid lorry's)."""
@@ -74,13 +74,7 @@ def simulate_combination_crossing(case: CaseConfig, seed: int, base_dir=None, ve
     b = bridge_arrays(case, modes, field, cr.approach_length, case.end_time(), dt)
     r_seg, seg_len, j_min = segment_factors(vehicle_wind_angle(case.mean_wind_speed, case.vehicle.speed,
                                                                wind.direction), ap.tractor.reference_length)
-    deck_geom = np.zeros(L.N_DECK_GEOM)
-    deck_geom[L.D_ON] = 1.0 if vehicle_acts_on_deck else 0.0
-    deck_geom[L.D_X0] = cr.approach_length
-    deck_geom[L.D_LANE_Y] = lane_y(case)
-    deck_geom[L.D_SURFACE_DZ] = cr.surface_height
-    deck_geom[L.D_DECK_AERO] = 1.0
-    deck_geom[L.D_LENGTH] = length
+    deck_geom = deck_geometry(case, length, vehicle_acts_on_deck)
     p[L.P_DECK: L.P_DECK + L.N_DECK_GEOM] = deck_geom
     influence_on = 1.0 if cr.deck_influence and vehicle_acts_on_deck else 0.0
     nodal = np.ascontiguousarray(b.loads.nodal)

@@ -111,6 +111,21 @@ def lane_y(case: CaseConfig) -> float:
     return sign * case.bridge.crossing.lane_offset
 
 
+def deck_geometry(case: CaseConfig, length: float, vehicle_acts_on_deck: bool = True) -> np.ndarray:
+    """The deck's placement as a vehicle kernel reads it (``layout.D_*``): the deck ``length``
+    [m] from the approach's end, the lane's centre across it, the road surface above its axis,
+    the on-deck coefficients on, and whether the vehicle acts on it."""
+    cr = case.bridge.crossing
+    geom = np.zeros(L.N_DECK_GEOM)
+    geom[L.D_ON] = 1.0 if vehicle_acts_on_deck else 0.0
+    geom[L.D_X0] = cr.approach_length
+    geom[L.D_LANE_Y] = lane_y(case)
+    geom[L.D_SURFACE_DZ] = cr.surface_height
+    geom[L.D_DECK_AERO] = 1.0
+    geom[L.D_LENGTH] = length
+    return geom
+
+
 def _check(case: CaseConfig, reach: float) -> None:
     br = case.bridge
     if abs(br.time_step - case.simulation.time_step) > 1e-12:
@@ -351,13 +366,7 @@ def pack_crossing(case: CaseConfig, seed: int, base_dir=None, vehicle_acts_on_de
                                                                wind.direction), vp.reference_length)
 
     phi_mid = b.phi_mid
-    deck_geom = np.zeros(L.N_DECK_GEOM)
-    deck_geom[L.D_ON] = 1.0 if vehicle_acts_on_deck else 0.0
-    deck_geom[L.D_X0] = cr.approach_length
-    deck_geom[L.D_LANE_Y] = lane_y(case)
-    deck_geom[L.D_SURFACE_DZ] = cr.surface_height
-    deck_geom[L.D_DECK_AERO] = 1.0
-    deck_geom[L.D_LENGTH] = length
+    deck_geom = deck_geometry(case, length, vehicle_acts_on_deck)
     p[L.P_DECK : L.P_DECK + L.N_DECK_GEOM] = deck_geom
 
     influence_on = 1.0 if cr.deck_influence and vehicle_acts_on_deck else 0.0
@@ -406,5 +415,6 @@ def deck_entry_times(case: CaseConfig, length: float) -> dict[str, float]:
     return {"enter": a / v, "midspan": (a + 0.5 * length) / v, "leave": (a + length) / v}
 
 
-__all__ = ["BridgeArrays", "CouplingError", "CrossingRun", "PackedCrossing", "bridge_arrays", "deck_entry_times", "lane_y", "pack_crossing",
+__all__ = ["BridgeArrays", "CouplingError", "CrossingRun", "PackedCrossing", "bridge_arrays", "deck_entry_times",
+           "deck_geometry", "lane_y", "pack_crossing",
            "simulate_crossing"]

@@ -227,9 +227,11 @@ def point_id(values: tuple[tuple[str, Any], ...]) -> str:
     -------
     str
         ``path=value`` pairs (`format_value`) joined by ``;``, e.g.
-        ``wind.gust.speed=30;vehicle.speed=100 km/h``.
+        ``wind.gust.speed=30;vehicle.speed=100 km/h``; a key set to null is left out (a rigid
+        class's ``aerodynamics.trailer`` beside an articulated class in a site's fleet: its
+        points keep the ids, and so the seeds, they have in a fleet without one).
     """
-    return ";".join(f"{path}={format_value(path, v)}" for path, v in values)
+    return ";".join(f"{path}={format_value(path, v)}" for path, v in values if v is not None)
 
 
 def make_point(spec: CaseSpec, values: tuple[tuple[str, Any], ...]) -> Point:

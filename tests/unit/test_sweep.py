@@ -18,6 +18,14 @@ def test_point_ids_are_readable_and_stable():
     assert pid == "wind.gust.speed=30;vehicle.speed=100 km/h"
 
 
+def test_a_null_value_is_not_part_of_a_points_id():
+    # a rigid class's aerodynamics.trailer in a fleet with an articulated lorry (part 18)
+    pid = point_id((("vehicle.source", "van"), ("aerodynamics.trailer", None), ("vehicle.speed", 100 / 3.6)))
+    assert pid == point_id((("vehicle.source", "van"), ("vehicle.speed", 100 / 3.6)))
+    assert pid != point_id((("vehicle.source", "van"), ("aerodynamics.trailer", "trailer_deck"),
+                            ("vehicle.speed", 100 / 3.6)))
+
+
 def test_point_seed_depends_on_id_not_order():
     a = point_seed(7, "x=1")
     assert a == point_seed(7, "x=1")
@@ -115,3 +123,16 @@ def test_grid_product_and_zip():
     raw["sweep"]["combine"] = "zip"
     with pytest.raises(ConfigError, match="differ in length"):
         Case.from_dict(raw, where="f").plan()
+
+
+def test_a_null_among_text_values_is_stored_as_empty_text(tmp_path):
+    import h5py
+    import numpy as np
+
+    from crosswind_cli.results.hdf5 import write_dataset
+
+    with h5py.File(tmp_path / "t.h5", "w") as f:
+        write_dataset(f, "aerodynamics.trailer", np.array(["trailer_deck", None], dtype=object), "1")
+    with h5py.File(tmp_path / "t.h5", "r") as f:
+        stored = [v.decode() for v in f[next(iter(f))][()]]
+    assert stored == ["trailer_deck", ""]

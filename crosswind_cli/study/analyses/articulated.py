@@ -29,13 +29,13 @@ from .vehicle_types import (
     GROUND,
     NO_TOWER,
     TOWER,
-    _cell,
-    _first_text,
     _none_as_inf,
+    first_accident_rows,
     lowest_wind,
     static_wind,
     study_types,
     type_case,
+    type_tables,
 )
 
 
@@ -155,10 +155,7 @@ def articulated_study(base: Case, thesis: dict, jobs: int | None) -> StudyResult
     hand: dict[str, dict[str, list[float]]] = {}
     for source, label in types:
         case = type_case(base, source)
-        out = case.sweep(jobs=jobs)
-        groups = dict(out.extra["comparisons"])
-        tables[label] = {TOWER: out.critical, NO_TOWER: groups["critical_no_tower"].critical,
-                         GROUND: groups["critical_ground"].critical}
+        out, tables[label] = type_tables(case, jobs)
         ground_case = case.with_values(dict(comps["critical_ground"].set), f"study ({source}, ground)")
         speeds = [float(v) for v in out.critical["outer_values"]]
         hand[label] = _hand_winds(case, ground_case, speeds, rho, float(case.config.assessment.thresholds.ltr))
@@ -168,15 +165,7 @@ def articulated_study(base: Case, thesis: dict, jobs: int | None) -> StudyResult
     first = {lab: {c: first_accident(tables[lab][c]) for c in cases} for lab in labels}
     res = StudyResult()
 
-    rows = []
-    for lab in labels:
-        for i, v in enumerate(kmh_speeds):
-            row: list[Any] = [lab, fmt(v)]
-            for c in cases:
-                f = first[lab][c]
-                row += [_cell(float(f["value"][i]), float(f["low"][i]), float(f["high"][i]), n_real[c], start),
-                        _first_text(f, i)]
-            rows.append(row)
+    rows = first_accident_rows(labels, kmh_speeds, first, n_real, start)
     res.tables.append((
         f"Accident mean wind speed [m/s] of the first accident (any criterion, jack-knife included, or the vehicle "
         f"lost before the window): median over {n_real[TOWER]} road realisations and their 0.1-0.9 band, the "

@@ -77,6 +77,30 @@ def type_case(base: Case, source: str) -> Case:
     return base.with_values(values, f"study ({source})", keep_sweep=True)
 
 
+def type_tables(case: Case, jobs: int | None) -> tuple[Any, dict[str, dict[str, Any]]]:
+    """Run a type's case (:func:`type_case`) and return its outcome and its three critical
+    tables: passing the tower, without it and on the open ground."""
+    out = case.sweep(jobs=jobs)
+    groups = dict(out.extra["comparisons"])
+    return out, {TOWER: out.critical, NO_TOWER: groups["critical_no_tower"].critical,
+                 GROUND: groups["critical_ground"].critical}
+
+
+def first_accident_rows(labels, kmh_speeds, first, n_real, start: float) -> list[list[Any]]:
+    """The first-accident table's rows: per type and vehicle speed, each case's median
+    accident wind with its band and what came first (:func:`_first_text`)."""
+    rows = []
+    for lab in labels:
+        for i, v in enumerate(kmh_speeds):
+            row: list[Any] = [lab, fmt(v)]
+            for c in (TOWER, NO_TOWER, GROUND):
+                f = first[lab][c]
+                row += [_cell(float(f["value"][i]), float(f["low"][i]), float(f["high"][i]), n_real[c], start),
+                        _first_text(f, i)]
+            rows.append(row)
+    return rows
+
+
 def lowest_wind(f, level: float, highest: float = 150.0) -> float:
     """The lowest crosswind speed [m/s] at which ``f(wind)`` reaches ``level`` (a 0.05 m/s scan
     from still air refined by bisection to 1e-9 m/s); NaN when not below ``highest`` [m/s]."""
@@ -277,10 +301,7 @@ def vehicle_types_study(base: Case, thesis: dict, jobs: int | None) -> StudyResu
     info: dict[str, dict[str, Any]] = {}
     for source, label in types:
         case = type_case(base, source)
-        out = case.sweep(jobs=jobs)
-        groups = dict(out.extra["comparisons"])
-        tables[label] = {TOWER: out.critical, NO_TOWER: groups["critical_no_tower"].critical,
-                         GROUND: groups["critical_ground"].critical}
+        out, tables[label] = type_tables(case, jobs)
         p = case.config.vehicle.parameters
         ground_set = case.with_values({"aerodynamics": {}}, f"study ({source}, ground set)").config.aerodynamics.vehicle
         deck_set = case.config.aerodynamics.vehicle
@@ -312,15 +333,7 @@ def vehicle_types_study(base: Case, thesis: dict, jobs: int | None) -> StudyResu
     first = {lab: {c: first_accident(tables[lab][c]) for c in cases} for lab in labels}
 
     # 1. the traffic manager's table: the first accident of each type at each speed, every case
-    rows = []
-    for lab in labels:
-        for i, v in enumerate(kmh_speeds):
-            row: list[Any] = [lab, fmt(v)]
-            for c in cases:
-                f = first[lab][c]
-                row.append(_cell(float(f["value"][i]), float(f["low"][i]), float(f["high"][i]), n_real[c], start))
-                row.append(_first_text(f, i))
-            rows.append(row)
+    rows = first_accident_rows(labels, kmh_speeds, first, n_real, start)
     res.tables.append((
         "Accident mean wind speed [m/s] of the first accident (any criterion, or the vehicle lost before the window): "
         f"median over {n_real[TOWER]} road realisations and, in brackets, their 0.1-0.9 band; the criterion first in "

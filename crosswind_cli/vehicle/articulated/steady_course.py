@@ -6,12 +6,13 @@ rest on its springs, the tractor's front wheels at the steady steer that holds t
 
 from __future__ import annotations
 
-import threading
+import hashlib
 
 import numpy as np
 from scipy import optimize
 
 from ...assessment.safety import SATURATED_USE
+from ...cache import KeyedCache
 from .. import layout as L
 from ..kernel import no_deck
 from ..steady_course import mean_wind_parameters
@@ -117,22 +118,14 @@ def axle_friction_use(q: np.ndarray, state: np.ndarray, steer: float) -> list[fl
     return use
 
 
-_COURSES: dict[bytes, tuple[np.ndarray, float] | None] = {}
-_COURSES_LOCK = threading.Lock()
-_COURSES_KEPT = 1024
+COURSES: KeyedCache[tuple[np.ndarray, float] | None] = KeyedCache(1024, "articulated steady courses")
+"""Steady courses found (or None), by the steady conditions and the rest state."""
 
 
 def steady_course_from_rest(p: np.ndarray, rest: np.ndarray) -> tuple[np.ndarray, float] | None:
     """:func:`combination_steady_course`, cached on the steady conditions and the rest state
     (a sweep's realisations share one solve per speed and mean wind, in any order, on any
     worker)."""
-    key = _conditions(p).tobytes() + np.asarray(rest, dtype=np.float64).tobytes()
-    with _COURSES_LOCK:
-        hit = _COURSES.get(key, False)
-    if hit is False:
-        hit = combination_steady_course(p, rest)
-        with _COURSES_LOCK:
-            if len(_COURSES) >= _COURSES_KEPT:
-                _COURSES.clear()
-            _COURSES[key] = hit
+    key = hashlib.sha256(_conditions(p).tobytes() + np.asarray(rest, dtype=np.float64).tobytes()).hexdigest()
+    hit = COURSES.get(key, lambda: combination_steady_course(p, rest))
     return None if hit is None else (hit[0].copy(), hit[1])
