@@ -582,7 +582,11 @@ def main() -> None:
     print(f"1000 tower-passage realisations by the practical method (`cw sweep` fragility, all cores), warm: "
           f"{frag:.1f} s")
     points, whole, table = site_table_seconds()
-    print(f"a site's whole warning table (`cw warnings {SITE}`: 5 classes x 8 sectors x their 2-3 speeds x 7 winds x "
+    from crosswind_cli.site import SiteStudy
+
+    n_classes = len(SiteStudy.from_file(ROOT / SITE).site.fleet)
+    print(f"a site's whole warning table (`cw warnings {SITE}`: {n_classes} classes x 8 sectors x their 2-3 speeds x 7 "
+          "winds x "
           f"20 realisations = {points} points, all cores), warm: {whole:.0f} s ({points / whole:.0f} points/s), of "
           f"which the table from the sweep file (`--from`) {table:.1f} s")
     shard_points, t1, t2 = site_shard_scaling()
