@@ -244,7 +244,10 @@ def fragility_from_columns(case, cols: dict) -> dict:
     paths = swept_paths(case.sweep)[:-1]  # without the realisation
 
     def value(p, x):
-        return str(as_text(x)) if isinstance(x, bytes | str) else float(x)
+        if isinstance(x, bytes | str):
+            text = str(as_text(x))
+            return text if text else None  # '' is a key a group set null (results.hdf5.write_dataset)
+        return float(x)
 
     pts = [SimpleNamespace(values=tuple((p, value(p, cols[p][i])) for p in paths))
            for i in range(len(cols["vehicle.speed"]))]

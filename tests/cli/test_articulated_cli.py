@@ -42,3 +42,36 @@ def test_cw_vehicles_says_how_to_use_the_combinations(tmp_path):
     assert done.returncode == 0
     text = " ".join(done.stdout.split())
     assert "articulated_laden" in text and "aerodynamics.trailer" in text and "not yet in traffic" in text
+
+
+def test_a_site_with_an_articulated_class_reads_back_from_its_sweep_and_its_shards(tmp_path):
+    """A site whose fleet holds a rigid and an articulated class (the rigid one's trailer set
+    stored as '' in the sweep file): `cw warnings --from` the single sweep and from two merged
+    shards gives the single run's table."""
+    import yaml
+
+    from tests.cli.test_warnings_cli import SITE, _arrays
+
+    site = {**SITE, "fleet": [{"vehicle": "two_axle_lorry", "share": 0.5, "legal_speed": "80 km/h"},
+                              {"vehicle": "articulated_empty", "share": 0.5, "legal_speed": "80 km/h"}]}
+    path = tmp_path / "site.yaml"
+    path.write_text(yaml.safe_dump(site))
+    done = run_cw(["warnings", path, "-o", tmp_path / "w.h5", "--sweep-output", tmp_path / "s.h5", "-q"], tmp_path)
+    assert done.returncode == 0, done.stderr[-2000:]
+    for i in (1, 2):
+        shard = run_cw(["warnings", path, "--shard", f"{i}/2", "--sweep-output", tmp_path / f"s{i}.h5", "-q"],
+                       tmp_path)
+        assert shard.returncode == 0, shard.stderr[-2000:]
+    merged = run_cw(["merge", tmp_path / "s1.h5", tmp_path / "s2.h5", "-o", tmp_path / "m.h5"], tmp_path)
+    assert merged.returncode == 0, merged.stderr[-2000:]
+    single = _arrays(tmp_path / "w.h5")
+    for source in ("s.h5", "m.h5"):
+        out = tmp_path / f"from_{source}"
+        back = run_cw(["warnings", path, "--from", tmp_path / source, "-o", out, "-q"], tmp_path)
+        assert back.returncode == 0, back.stderr[-2000:]
+        again = _arrays(out)
+        for k, v in single.items():
+            if v.dtype.kind == "f":
+                np.testing.assert_array_equal(v, again[k], err_msg=k)
+            else:
+                assert (v == again[k]).all(), k
