@@ -1,7 +1,7 @@
 title: "A site's wind-warning table beside four operating rules, and the hours a year each costs"
 thesis_section: "9.2 (point 4: reliability from many wind samples), 8.6.3 (the practical method), 4.3"
 analysis: site_warnings
-quick: false   # the site's sweep is 20 384 points (about 6 minutes on 2 cores): `make studies-all`
+quick: false   # the site's sweep is 21 280 points (about 9 minutes on 2 cores): `make studies-all`
 purpose: |
   What a road operator acts on, from the vehicles' dynamics on the site: `cw warnings
   configs/sites/thesis_bridge.yaml` runs seven classes (car, van, the thesis lorry laden and
