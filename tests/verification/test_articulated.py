@@ -260,20 +260,22 @@ def test_the_combinations_own_preview_driver_holds_it_where_the_lorrys_gains_los
     road in plane at 100 km/h in still air, the thesis's driver (4.52, its gains the rigid
     lorry's) weaves the laden combination over within 20 s; the preview driver designed on the
     combination's own steering response keeps both units within 0.1 m of the lane for 30 s."""
-    from crosswind_cli.vehicle.articulated.simulate import simulate_combination
+    from crosswind_cli import Case
 
-    def case(driver):
-        return CaseConfig.model_validate({"road": {"kind": "plane"}, "driver": driver, "wind": {"gust": None},
-                                          "assessment": {"window": "all"}, "simulation": {"duration": 30.0}})
+    def run(driver, name):
+        return Case.from_dict({"vehicle": {"source": name}, "road": {"kind": "plane"}, "driver": driver,
+                               "wind": {"gust": None}, "assessment": {"window": "all"},
+                               "simulation": {"duration": 30.0}}).simulate()
 
-    thesis = simulate_combination(case({"enabled": True}), "articulated_laden")
+    thesis = run({"enabled": True}, "articulated_laden")
     assert thesis.end in (L.END_ROLLED_OVER, L.END_LEFT_ROAD, A.END_JACKKNIFED)
     assert thesis.out[-1, L.O_T] < 20.0
     for name in ("articulated_laden", "articulated_empty"):
-        run_ = simulate_combination(case({"enabled": True, "model": "preview"}), name)
-        assert run_.end == L.END_COMPLETED
-        assert run_.deviation_tractor < 0.1 and run_.deviation_trailer < 0.1
-        assert not run_.jackknife and run_.articulation < math.radians(1.0)
+        run_ = run({"enabled": True, "model": "preview"}, name)
+        m = run_.metrics
+        assert run_.end == L.END_COMPLETED and run_.status == "ok"
+        assert m.max_lateral < 0.1 and m.max_lateral_trailer < 0.1
+        assert not m.jackknife and m.max_abs_articulation < math.radians(1.0)
 
 
 @pytest.mark.parametrize("name", ["articulated_laden", "articulated_empty"])
