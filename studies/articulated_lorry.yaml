@@ -1,7 +1,7 @@
 title: "Accident wind speed of the articulated lorry, laden and empty, beside the rigid lorry"
 thesis_section: "4.7.2, 8.6.3-8.6.4, 9.2 (point 1: other vehicle types); part 18 (docs/articulated.md)"
 analysis: articulated_lorry
-quick: true   # about 5 minutes on 2 cores: run by `make studies` and checked by `make test` against studies/articulated_lorry.reference.json
+quick: false   # about 5 minutes on 2 cores (the suite stays under 25 min without it): `make studies-all`; `cw study check studies/articulated_lorry.yaml` compares it with its reference
 purpose: |
   Crash records and operators' rules single out the articulated heavy goods vehicle, above all
   the empty semi-trailer, as the vehicle most often blown over. This study puts cw's two
